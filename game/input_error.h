@@ -4,8 +4,21 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace hb::game {
+
+// risk: a longer quote floods the terminal (a 200 MB CSV field was once
+// echoed whole); a shorter one hides which value was meant
+inline constexpr std::size_t kMaxQuotedChars = 60;
+
+// `value` in single quotes for an error message, cut to kMaxQuotedChars
+// with "..." and its full length when longer
+inline std::string quote(std::string_view value) {
+  if (value.size() <= kMaxQuotedChars) return "'" + std::string(value) + "'";
+  return "'" + std::string(value.substr(0, kMaxQuotedChars)) + "...' (" +
+         std::to_string(value.size()) + " characters)";
+}
 
 class InputError : public std::runtime_error {
  public:

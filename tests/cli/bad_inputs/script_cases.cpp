@@ -1,0 +1,9 @@
+#include "bad_case.h"
+
+namespace hb::test {
+
+std::vector<BadCase> script_cases() {
+  return {};
+}
+
+}  // namespace hb::test

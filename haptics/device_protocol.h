@@ -107,7 +107,10 @@ constexpr ForceBytes encode(const ForcePacket& p) noexcept {
   return b;
 }
 
-// nullopt when the datagram has the wrong size, magic, version or kind
+// nullopt when the datagram has the wrong size, magic, version or kind. Only
+// the framing is checked: x, y and z come back as sent, NaN, Inf and 1e308
+// included, and the sequence unchecked; the receiver judges them
+// (UdpDevice drops non-finite and out-of-workspace positions, in_workspace)
 constexpr std::optional<PositionPacket> decode_position(std::span<const std::byte> in) noexcept {
   if (!detail::header_is(in, kPositionPacket_bytes, Kind::kPosition)) return std::nullopt;
   PositionPacket p;

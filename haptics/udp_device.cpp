@@ -7,6 +7,7 @@
 
 #include <cassert>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 #include <system_error>
@@ -15,9 +16,12 @@ namespace hb::haptics {
 
 namespace {
 
-// a datagram larger than any packet of ours, so an oversized one is seen whole and rejected
+// a datagram larger than any packet of ours, so an oversized one is seen as such and dropped
 constexpr std::size_t kReceiveBuffer_bytes = 512;
 constexpr std::int64_t kNsPerMs = 1'000'000;
+// a flood of datagrams is drained this many at a time, so timeouts and stop
+// requests are still looked at between them (a 1 kHz device sends 2 per poll)
+constexpr int kMaxDatagramsPerWake = 64;
 // wait_for_first_packet looks this often; it runs before the loop starts, off the servo thread
 constexpr std::chrono::milliseconds kFirstPacketPoll{1};
 
@@ -54,6 +58,15 @@ Eigen::Vector2d device_to_board_u(const WorkspaceMapping& m,
   return (plane_mm - m.device_centre_mm)
       .cwiseProduct(m.board_half_u)
       .cwiseQuotient(m.device_half_mm);
+}
+
+bool in_workspace(const WorkspaceMapping& m, const Eigen::Vector3d& device_mm) noexcept {
+  // NaN fails every comparison and Inf exceeds every bound: never inside
+  const Eigen::Vector2d plane_mm{device_mm.x(), device_mm.z()};
+  const Eigen::Vector2d reach_mm = kWorkspaceAcceptFactor * m.device_half_mm;
+  const double reach_y_mm = kWorkspaceAcceptFactor * m.device_half_mm.maxCoeff();
+  return ((plane_mm - m.device_centre_mm).cwiseAbs().array() <= reach_mm.array()).all() &&
+         std::abs(device_mm.y()) <= reach_y_mm;
 }
 
 UdpDevice::UdpDevice(const UdpDeviceParams& params) : params_(params) {
@@ -144,7 +157,9 @@ DeviceState UdpDevice::state() const noexcept {
 UdpDeviceCounters UdpDevice::counters() const noexcept {
   UdpDeviceCounters c;
   c.received = received_.load(std::memory_order_relaxed);
-  c.rejected = rejected_.load(std::memory_order_relaxed);
+  c.malformed = malformed_.load(std::memory_order_relaxed);
+  c.non_finite = non_finite_.load(std::memory_order_relaxed);
+  c.out_of_workspace = out_of_workspace_.load(std::memory_order_relaxed);
   c.stale = stale_.load(std::memory_order_relaxed);
   c.lost = lost_.load(std::memory_order_relaxed);
   c.sent = sent_.load(std::memory_order_relaxed);
@@ -171,7 +186,7 @@ void UdpDevice::run(const std::stop_token& stop) {
 
 void UdpDevice::receive_all() {
   std::byte buf[kReceiveBuffer_bytes];
-  for (;;) {
+  for (int i = 0; i < kMaxDatagramsPerWake; ++i) {
     sockaddr_in from{};
     socklen_t len = sizeof(from);
     const ssize_t n =
@@ -185,7 +200,20 @@ void UdpDevice::handle(std::span<const std::byte> datagram, const sockaddr_in& f
                        std::int64_t now_ns) {
   const std::optional<protocol::PositionPacket> p = protocol::decode_position(datagram);
   if (!p) {
-    rejected_.fetch_add(1, std::memory_order_relaxed);
+    malformed_.fetch_add(1, std::memory_order_relaxed);
+    return;
+  }
+  // A position the stylus cannot have is dropped before its sequence is looked
+  // at: it neither advances the sequence (a garbage number would make every
+  // later packet stale) nor counts as a sign of life, and the servo keeps
+  // reading the last good position, so the force does not jump.
+  const Eigen::Vector3d device_mm{p->x_mm, p->y_mm, p->z_mm};
+  if (!device_mm.allFinite()) {
+    non_finite_.fetch_add(1, std::memory_order_relaxed);
+    return;
+  }
+  if (!in_workspace(params_.mapping, device_mm)) {
+    out_of_workspace_.fetch_add(1, std::memory_order_relaxed);
     return;
   }
   const bool first = received_.load(std::memory_order_relaxed) == 0;
@@ -203,7 +231,7 @@ void UdpDevice::handle(std::span<const std::byte> datagram, const sockaddr_in& f
   PositionSnapshot& s = position_.back();
   s.sequence = p->sequence;
   s.device_time_ns = p->device_time_ns;
-  s.device_mm = {p->x_mm, p->y_mm, p->z_mm};
+  s.device_mm = device_mm;
   s.board_u = device_to_board_u(params_.mapping, s.device_mm);
   s.valid = true;
   position_.publish();

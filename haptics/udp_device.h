@@ -13,7 +13,10 @@
 //
 // Timeouts: before the first packet the device is waiting (for at most
 // start_timeout); after it, a silence longer than timeout latches the
-// timed-out state, and from then on only zero force is sent. state() and
+// timed-out state, and from then on only zero force is sent. Only accepted
+// position packets break a silence: a datagram dropped as malformed, not
+// finite, outside the workspace or stale is no sign of life, so the servo
+// keeps the last good position and a burst of bad ones times out. state() and
 // timed_out() read atomics and the vDSO clock: the servo thread may poll them
 // every tick.
 
@@ -55,6 +58,20 @@ WorkspaceMapping make_workspace_mapping(const DeviceLimits& limits, double board
 Eigen::Vector2d device_to_board_u(const WorkspaceMapping& m,
                                   const Eigen::Vector3d& device_mm) noexcept;
 
+// How far beyond its nominal half-travel a position is still taken as the
+// stylus's (docs/device-protocol.md, "What is dropped"): 1.5 x clears every
+// default of docs/devices.md (the Premium 1.5's 120 mm reach is 1.2 x its
+// 100 mm half-travel, the Touch's 75 mm is 1.0 x) and keeps the HIP within a
+// quarter of the board beyond its edge. risk: a device mapped with a
+// half-travel well under its reach (a Premium 3.0 at 100 mm) has its far
+// positions dropped; give it its reach as workspace_half_mm.
+inline constexpr double kWorkspaceAcceptFactor = 1.5;
+
+// true when the position is finite and within kWorkspaceAcceptFactor times
+// the half-travel of the mapping's centre along x and z, and within that
+// many times the larger half-travel of y = 0 along y (limits inclusive)
+bool in_workspace(const WorkspaceMapping& m, const Eigen::Vector3d& device_mm) noexcept;
+
 struct UdpDeviceParams {
   // loopback by default: nothing leaves the machine unless asked
   std::string bind_address = "127.0.0.1";
@@ -77,13 +94,24 @@ struct UdpDeviceParams {
 enum class DeviceState { kWaiting, kLive, kTimedOut };
 const char* to_string(DeviceState s) noexcept;
 
+// What the I/O thread did with the datagrams it received: every datagram is
+// counted once, in received or in exactly one reason for dropping it (the
+// reasons tried in the order of their fields; docs/device-protocol.md,
+// "What is dropped").
+// Dropped datagrams get no reply and do not count as signs of life.
 struct UdpDeviceCounters {
-  std::uint64_t received = 0;  // valid position packets
-  std::uint64_t rejected = 0;  // datagrams of the wrong size, magic, version or kind
-  std::uint64_t stale = 0;     // valid packets older than one already seen (reordered)
-  std::uint64_t lost = 0;      // gaps in the sequence numbers
-  std::uint64_t sent = 0;      // force packets sent
-  std::uint64_t send_errors = 0;
+  std::uint64_t received = 0;          // position packets accepted
+  std::uint64_t malformed = 0;         // wrong size, magic, version or kind
+  std::uint64_t non_finite = 0;        // a NaN or Inf in x, y or z
+  std::uint64_t out_of_workspace = 0;  // finite, but outside in_workspace()
+  std::uint64_t stale = 0;             // not newer than an accepted packet (reordered)
+  std::uint64_t lost = 0;              // sequence numbers skipped between accepted packets
+  std::uint64_t sent = 0;              // force packets sent
+  std::uint64_t send_errors = 0;       // force packets the kernel did not take
+  // every datagram that was not accepted
+  constexpr std::uint64_t dropped() const noexcept {
+    return malformed + non_finite + out_of_workspace + stale;
+  }
 };
 
 // what crosses from the I/O thread to the servo thread, and back
@@ -134,6 +162,9 @@ class UdpDevice final : public Stylus {
   // from now on only zero force is sent (latched): the watchdog's action
   void hold_zero_force() noexcept { hold_.store(true, std::memory_order_release); }
   bool holding_zero_force() const noexcept { return hold_.load(std::memory_order_acquire); }
+  // any thread, at any time (each field is read on its own: a snapshot taken
+  // while datagrams arrive may be one datagram apart between fields); exact
+  // once stop() returned
   UdpDeviceCounters counters() const noexcept;
   // the sequence number of the position the servo thread read last (servo thread)
   std::uint64_t last_sequence_read() const noexcept { return servo_.sequence; }
@@ -174,7 +205,9 @@ class UdpDevice final : public Stylus {
   std::atomic<bool> hold_{false};
   std::atomic<bool> scheduled_{false};
   std::atomic<std::uint64_t> received_{0};
-  std::atomic<std::uint64_t> rejected_{0};
+  std::atomic<std::uint64_t> malformed_{0};
+  std::atomic<std::uint64_t> non_finite_{0};
+  std::atomic<std::uint64_t> out_of_workspace_{0};
   std::atomic<std::uint64_t> stale_{0};
   std::atomic<std::uint64_t> lost_{0};
   std::atomic<std::uint64_t> sent_{0};

@@ -1,5 +1,6 @@
 // The network device over loopback: the protocol's bytes, the workspace
-// mapping, forces echoed with their sequence and tick, timeouts.
+// mapping, forces echoed with their sequence and tick, timeouts, and the
+// datagrams it drops (malformed, non-finite, out of workspace, stale).
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
@@ -7,6 +8,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <limits>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -15,6 +17,7 @@
 #include <sstream>
 #include <string>
 #include <system_error>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -35,6 +38,38 @@ constexpr bool kTimingAsserted = true;
 constexpr std::int64_t kMs = 1'000'000;
 // Eigen vectors are not zeroed by {}: say it
 const Eigen::Vector3d kOrigin = Eigen::Vector3d::Zero();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Polls until pred holds, for at most 5 s: the I/O thread gets to a datagram
+// when the VM lets it (stalls of 5-50 ms are seen). The tests then assert
+// exact counts; how long it took is never asserted.
+template <typename Pred>
+bool eventually(Pred pred) {
+  const std::int64_t until = monotonic_now_ns() + 5000 * kMs;
+  while (!pred()) {
+    if (monotonic_now_ns() > until) return false;
+    wait_until_ns(monotonic_now_ns() + kMs, 0);
+  }
+  return true;
+}
+
+pr::PositionBytes position_bytes(std::uint64_t sequence, const Eigen::Vector3d& mm) {
+  pr::PositionPacket p;
+  p.sequence = sequence;
+  p.device_time_ns = static_cast<std::int64_t>(sequence) * kMs;
+  p.x_mm = mm.x();
+  p.y_mm = mm.y();
+  p.z_mm = mm.z();
+  return pr::encode(p);
+}
+
+// a well-formed position packet cut short or padded out to `bytes`
+std::vector<std::byte> resized(const pr::PositionBytes& b, std::size_t bytes) {
+  std::vector<std::byte> v(b.begin(), b.end());
+  v.resize(bytes, std::byte{0});
+  return v;
+}
 
 std::uint8_t byte_at(const pr::PositionBytes& b, std::size_t i) {
   return static_cast<std::uint8_t>(b[i]);
@@ -112,6 +147,30 @@ TEST(WorkspaceMapping, HalfTravelSpansTheBoardsHalfSizeAndYIsIgnored) {
   EXPECT_EQ(device_to_board_u(shifted, {10.0, 0.0, -10.0}), Eigen::Vector2d::Zero());
 }
 
+TEST(WorkspaceMapping, AcceptsOneAndAHalfHalfTravelsAroundTheCentreAndNothingNonFinite) {
+  DeviceLimits limits;
+  limits.workspace_half_mm = {80.0, 60.0};
+  WorkspaceMapping m = make_workspace_mapping(limits, 80.0, 40.0);
+  m.device_centre_mm = {10.0, -10.0};
+  // x and z: 1.5 half-travels either side of the centre, limits included
+  EXPECT_TRUE(in_workspace(m, {10.0 + 120.0, 0.0, -10.0 - 90.0}));
+  EXPECT_TRUE(in_workspace(m, {10.0 - 120.0, 0.0, -10.0 + 90.0}));
+  EXPECT_FALSE(in_workspace(m, {10.0 + 120.5, 0.0, -10.0}));
+  EXPECT_FALSE(in_workspace(m, {10.0 - 120.5, 0.0, -10.0}));
+  EXPECT_FALSE(in_workspace(m, {10.0, 0.0, -10.0 + 90.5}));
+  EXPECT_FALSE(in_workspace(m, {10.0, 0.0, -10.0 - 90.5}));
+  // y, ignored by the mapping: 1.5 times the larger half-travel of 0
+  EXPECT_TRUE(in_workspace(m, {10.0, 120.0, -10.0}));
+  EXPECT_TRUE(in_workspace(m, {10.0, -120.0, -10.0}));
+  EXPECT_FALSE(in_workspace(m, {10.0, 120.5, -10.0}));
+  EXPECT_FALSE(in_workspace(m, {10.0, -120.5, -10.0}));
+  for (const double bad : {kNaN, kInf, -kInf, 1e308, -1e308}) {
+    EXPECT_FALSE(in_workspace(m, {bad, 0.0, 0.0})) << bad;
+    EXPECT_FALSE(in_workspace(m, {0.0, bad, 0.0})) << bad;
+    EXPECT_FALSE(in_workspace(m, {0.0, 0.0, bad})) << bad;
+  }
+}
+
 // a device on the other end of loopback, written from the protocol document
 class TestClient {
  public:
@@ -130,13 +189,7 @@ class TestClient {
   TestClient& operator=(const TestClient&) = delete;
 
   void send_position(std::uint64_t sequence, const Eigen::Vector3d& mm) {
-    pr::PositionPacket p;
-    p.sequence = sequence;
-    p.device_time_ns = static_cast<std::int64_t>(sequence) * kMs;
-    p.x_mm = mm.x();
-    p.y_mm = mm.y();
-    p.z_mm = mm.z();
-    send_bytes(pr::encode(p));
+    send_bytes(position_bytes(sequence, mm));
   }
   template <typename Bytes>
   void send_bytes(const Bytes& b) {
@@ -259,7 +312,7 @@ TEST(UdpDevice, PositionsArriveMappedAndForcesComeBackWithTheirSequenceAndTick) 
   EXPECT_EQ(c.received, 300u);
   EXPECT_EQ(c.sent, 300u);
   EXPECT_EQ(c.lost, 0u);
-  EXPECT_EQ(c.rejected, 0u);
+  EXPECT_EQ(c.dropped(), 0u);
 }
 
 TEST(UdpDevice, CountsGarbageStaleAndLostPackets) {
@@ -274,9 +327,149 @@ TEST(UdpDevice, CountsGarbageStaleAndLostPackets) {
   ASSERT_TRUE(client.receive());
   const UdpDeviceCounters c = device.counters();
   EXPECT_EQ(c.received, 2u);
-  EXPECT_EQ(c.rejected, 1u);
+  EXPECT_EQ(c.malformed, 1u);
   EXPECT_EQ(c.stale, 1u);
   EXPECT_EQ(c.lost, 3u);
+}
+
+// this thread plays the servo, so which position it reads is exact, not a race
+TEST(UdpDevice, DropsAndCountsBadDatagramsAndTheServoKeepsTheLastGoodPosition) {
+  UdpDevice device(test_device());
+  device.start();
+  TestClient client(device.port());
+  // 100 mm half travel onto the 40 u half board: 0.4 u per mm
+  client.send_position(1, {50.0, 10.0, -25.0});
+  ASSERT_TRUE(client.receive());
+  const Eigen::Vector2d good_u = device.read_position_u(0);
+  ASSERT_EQ(good_u, Eigen::Vector2d(20.0, -10.0));
+  device.write_force_N(spring_force(good_u));
+  // numbered far ahead: a dropped packet must not advance the sequence
+  client.send_position(1000, {kNaN, 0.0, 0.0});
+  client.send_position(1001, {0.0, 0.0, kInf});
+  client.send_position(1002, {0.0, -kInf, 0.0});
+  client.send_position(1003, {1e308, 0.0, 0.0});    // finite: out of workspace
+  client.send_position(1004, {0.0, 0.0, -1e308});
+  client.send_position(1005, {150.5, 0.0, 0.0});    // just beyond 1.5 x 100 mm
+  client.send_position(1006, {0.0, 151.0, 0.0});
+  const pr::PositionBytes whole = position_bytes(1007, {50.0, 10.0, -25.0});
+  client.send_bytes(resized(whole, 47));   // truncated
+  client.send_bytes(resized(whole, 49));   // one byte too many
+  client.send_bytes(resized(whole, 600));  // beyond the receive buffer too
+  client.send_bytes(resized(whole, 0));    // empty
+  ASSERT_TRUE(eventually([&] { return device.counters().dropped() == 11; }))
+      << device.counters().dropped();
+  // none of them reached the servo: the position and the force computed from it hold
+  for (std::int64_t tick = 1; tick <= 3; ++tick) {
+    EXPECT_EQ(device.read_position_u(tick), good_u);
+    EXPECT_EQ(device.last_sequence_read(), 1u);
+    device.write_force_N(spring_force(device.read_position_u(tick)));
+  }
+  EXPECT_EQ(device.state(), DeviceState::kLive);
+  // the next reply answers packet 2 with tick 3's force: no bad datagram was answered
+  client.send_position(2, {52.0, 10.0, -25.0});
+  const std::optional<pr::ForcePacket> f = client.receive();
+  ASSERT_TRUE(f);
+  EXPECT_EQ(f->flags, 0u);
+  EXPECT_EQ(f->sequence_echo, 1u);
+  EXPECT_EQ(f->tick, 3);
+  EXPECT_EQ(f->fx_N, spring_force(good_u).x());
+  EXPECT_EQ(f->fz_N, spring_force(good_u).z());
+  // and packet 2 is taken: it was not made stale by the dropped 1000-1006
+  EXPECT_EQ(device.read_position_u(4), Eigen::Vector2d(20.8, -10.0));
+  ASSERT_TRUE(eventually([&] { return device.counters().sent == 2; }));
+  device.stop();
+  const UdpDeviceCounters c = device.counters();
+  EXPECT_EQ(c.received, 2u);
+  EXPECT_EQ(c.malformed, 4u);
+  EXPECT_EQ(c.non_finite, 3u);
+  EXPECT_EQ(c.out_of_workspace, 4u);
+  EXPECT_EQ(c.stale, 0u);
+  EXPECT_EQ(c.lost, 0u);
+  EXPECT_EQ(c.sent, 3u);  // the two replies and the last zero force of stop()
+}
+
+// the servo thread of the real loop reads while bad datagrams arrive between good ones
+TEST(UdpDevice, ForcesStayThoseOfGoodPositionsWhileBadDatagramsArriveBetweenThem) {
+  UdpDevice device(test_device());
+  device.start();
+  TestClient client(device.port());
+  RealtimeLoop servo(servo_params());
+  // the largest |HIP| the servo ever read, in 1e-9 u; the circle's radius is 32 u
+  std::atomic<std::int64_t> max_read_nu{0};
+  std::atomic<bool> read_non_finite{false};
+  servo.start([&](std::int64_t tick) {
+    const Eigen::Vector2d hip_u = device.read_position_u(tick);
+    if (!hip_u.allFinite()) read_non_finite.store(true, std::memory_order_relaxed);
+    const auto nu = static_cast<std::int64_t>(std::min(hip_u.norm(), 1e9) * 1e9);
+    if (nu > max_read_nu.load(std::memory_order_relaxed)) {
+      max_read_nu.store(nu, std::memory_order_relaxed);
+    }
+    device.write_force_N(spring_force(hip_u));
+    return true;
+  });
+  std::map<std::uint64_t, Eigen::Vector3d> good;
+  std::uint64_t seq = 0;
+  int matched = 0;
+  for (int i = 0; i < 300; ++i) {
+    // one bad datagram before every good one, six kinds in turn; the bad
+    // positions take a sequence number of their own, as a device's would
+    switch (i % 6) {
+      case 0: client.send_position(++seq, {kNaN, 0.0, 0.0}); break;
+      case 1: client.send_position(++seq, {0.0, 0.0, -kInf}); break;
+      case 2: client.send_position(++seq, {0.0, 1e308, 0.0}); break;
+      case 3: client.send_position(++seq, {170.0, 0.0, 0.0}); break;
+      case 4: client.send_bytes(resized(position_bytes(seq + 1, kOrigin), 40)); break;
+      default: client.send_bytes(resized(position_bytes(seq + 1, kOrigin), 56)); break;
+    }
+    const double a = 0.05 * static_cast<double>(i);
+    const Eigen::Vector3d mm{80.0 * std::cos(a), 30.0, -80.0 * std::sin(a)};
+    good[++seq] = mm;
+    client.send_position(seq, mm);
+    const std::optional<pr::ForcePacket> f = client.receive();
+    ASSERT_TRUE(f) << "no reply to " << seq;
+    ASSERT_TRUE(std::isfinite(f->fx_N) && std::isfinite(f->fz_N)) << seq;
+    if (f->flags != 0) continue;  // the servo had not written yet
+    // every force is the spring of a good position, never of a dropped one
+    ASSERT_TRUE(good.count(f->sequence_echo)) << f->sequence_echo;
+    const Eigen::Vector3d& p = good[f->sequence_echo];
+    const Eigen::Vector3d expected = spring_force({p.x() * 0.4, p.z() * 0.4});
+    EXPECT_NEAR(f->fx_N, expected.x(), 1e-12);
+    EXPECT_NEAR(f->fz_N, expected.z(), 1e-12);
+    ++matched;
+    wait_until_ns(monotonic_now_ns() + kMs, 0);
+  }
+  servo.stop();
+  EXPECT_GT(matched, 200);
+  EXPECT_FALSE(read_non_finite.load());
+  EXPECT_LE(max_read_nu.load(), 32'000'000'001);
+  ASSERT_TRUE(eventually([&] { return device.counters().sent == 300; }));
+  device.stop();
+  const UdpDeviceCounters c = device.counters();
+  EXPECT_EQ(c.received, 300u);
+  EXPECT_EQ(c.non_finite, 100u);
+  EXPECT_EQ(c.out_of_workspace, 100u);
+  EXPECT_EQ(c.malformed, 100u);
+  EXPECT_EQ(c.stale, 0u);
+  // the dropped positions' numbers are gaps between accepted packets; the
+  // first, numbered 1, comes before any accepted packet and is no gap
+  EXPECT_EQ(c.lost, 199u);
+}
+
+TEST(UdpDevice, BadDatagramsAreNoFirstPacket) {
+  UdpDeviceParams p = test_device();
+  p.start_timeout_ns = 100 * kMs;
+  UdpDevice device(p);
+  device.start();
+  TestClient client(device.port());
+  client.send_position(1, {kNaN, 0.0, 0.0});
+  client.send_position(2, {1e308, 0.0, 0.0});
+  client.send_bytes(resized(position_bytes(3, kOrigin), 47));
+  ASSERT_TRUE(eventually([&] { return device.counters().dropped() == 3; }));
+  EXPECT_NE(device.state(), DeviceState::kLive);
+  EXPECT_FALSE(device.wait_for_first_packet(std::chrono::seconds(5)));
+  EXPECT_TRUE(device.timed_out());
+  EXPECT_EQ(device.counters().received, 0u);
+  EXPECT_EQ(device.counters().sent, 0u);
 }
 
 TEST(UdpDevice, SilenceLongerThanTheTimeoutLatchesTimedOutAndZeroForce) {
@@ -310,6 +503,51 @@ TEST(UdpDevice, SilenceLongerThanTheTimeoutLatchesTimedOutAndZeroForce) {
   EXPECT_EQ(f->fx_N, 0.0);
   EXPECT_EQ(f->fz_N, 0.0);
   EXPECT_EQ(device.state(), DeviceState::kTimedOut);
+}
+
+// only good datagrams are signs of life: a device that sends nothing but
+// garbage for longer than the timeout has gone silent
+TEST(UdpDevice, ABurstOfBadDatagramsLongerThanTheTimeoutLatchesTimedOut) {
+  UdpDevice device(test_device());
+  device.start();
+  TestClient client(device.port());
+  device.write_force_N({1.0, 2.0, 3.0});
+  std::int64_t last_good = 0;
+  for (std::uint64_t seq = 1; seq <= 10; ++seq) {
+    last_good = monotonic_now_ns();
+    client.send_position(seq, kOrigin);
+    ASSERT_TRUE(client.receive());
+  }
+  EXPECT_EQ(device.state(), DeviceState::kLive);
+  // a bad datagram about every millisecond, far more often than the 100 ms
+  // timeout: were any of them taken as a sign of life, this would run the
+  // whole 2 s and fail below
+  std::uint64_t bad = 0;
+  std::uint64_t seq = 10;
+  while (!device.timed_out() && monotonic_now_ns() - last_good < 2000 * kMs) {
+    switch (bad % 4) {
+      case 0: client.send_position(++seq, {kNaN, 0.0, 0.0}); break;
+      case 1: client.send_position(++seq, {0.0, 0.0, 1e308}); break;
+      case 2: client.send_position(++seq, {0.0, 0.0, 200.0}); break;
+      default: client.send_bytes(resized(position_bytes(seq + 1, kOrigin), 47)); break;
+    }
+    ++bad;
+    wait_until_ns(monotonic_now_ns() + kMs, 0);
+  }
+  const std::int64_t silence = monotonic_now_ns() - last_good;
+  ASSERT_TRUE(device.timed_out());
+  EXPECT_GE(silence, 100 * kMs);
+  ASSERT_TRUE(eventually([&] { return device.counters().dropped() == bad; }));
+  EXPECT_GT(bad, 0u);
+  // a good packet now gets zero force, as after silence, and does not revive it
+  client.send_position(++seq, kOrigin);
+  const std::optional<pr::ForcePacket> f = client.receive();
+  ASSERT_TRUE(f);
+  EXPECT_EQ(f->flags, pr::kFlagSafetyHold);
+  EXPECT_EQ(f->fx_N, 0.0);
+  EXPECT_EQ(f->fz_N, 0.0);
+  EXPECT_EQ(device.state(), DeviceState::kTimedOut);
+  EXPECT_EQ(device.counters().received, 11u);
 }
 
 TEST(UdpDevice, NoFirstPacketWithinTheStartTimeoutIsATimeout) {
@@ -366,8 +604,61 @@ TEST(UdpDevice, SendsALastZeroForceWhenStopped) {
   EXPECT_EQ(f->fx_N, 0.0);
 }
 
+struct ClientRun {
+  int forces = 0;   // force lines printed
+  int checked = 0;  // of them, forces the servo computed (flags 0), all checked
+  std::string summary;
+  int status = -1;
+};
+
+// Runs the reference client's 50 mm circle of period 0.5 s at 500 Hz against
+// the device, `more` added to its arguments, and checks every force it prints
+// against the spring force of the position it echoes (the circle is a function
+// of the sequence). With bad_every, no force may echo a multiple of it: those
+// packets were bad.
+ClientRun run_reference_client(std::uint16_t port, const std::string& more,
+                               std::uint64_t bad_every) {
+  const std::string command = std::string("python3 ") + HB_SOURCE_DIR +
+                              "/scripts/udp-reference-client --port " + std::to_string(port) +
+                              " --circle 50 --period 0.5 --rate 500 " + more;
+  ClientRun run;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) {
+    ADD_FAILURE() << "popen " << command;
+    return run;
+  }
+  char line[256];
+  while (std::fgets(line, sizeof(line), pipe) != nullptr) {
+    std::istringstream in(line);
+    std::string word;
+    in >> word;
+    if (word == "summary") run.summary = line;
+    if (word != "force") continue;
+    std::uint64_t echo = 0;
+    std::int64_t tick = 0;
+    double fx = 0, fy = 0, fz = 0;
+    unsigned flags = 0;
+    in >> echo >> tick >> fx >> fy >> fz >> flags;
+    ++run.forces;
+    if (flags != 0) continue;
+    if (bad_every > 0) {
+      EXPECT_NE(echo % bad_every, 0u) << "a force from a bad packet: " << line;
+    }
+    // the client's circle: t = (n - 1) / rate, x = r cos, z = r sin
+    const double t = static_cast<double>(echo - 1) / 500.0;
+    const double phase = 2.0 * std::numbers::pi * t / 0.5;
+    const Eigen::Vector2d hip_u{50.0 * std::cos(phase) * 0.4, 50.0 * std::sin(phase) * 0.4};
+    EXPECT_NEAR(fx, spring_force(hip_u).x(), 1e-9) << line;
+    EXPECT_NEAR(fz, spring_force(hip_u).z(), 1e-9) << line;
+    EXPECT_GE(tick, 0);
+    ++run.checked;
+  }
+  run.status = pclose(pipe);
+  return run;
+}
+
 // the reference client plays its circle; every force it prints must be the
-// spring force of the position it echoes (the circle is a function of the sequence)
+// spring force of its own position
 TEST(UdpDevice, ReferenceClientCircleGetsTheForcesOfItsOwnPositions) {
   UdpDevice device(test_device());
   device.start();
@@ -376,42 +667,36 @@ TEST(UdpDevice, ReferenceClientCircleGetsTheForcesOfItsOwnPositions) {
     device.write_force_N(spring_force(device.read_position_u(tick)));
     return true;
   });
-  const std::string command =
-      std::string("python3 ") + HB_SOURCE_DIR + "/scripts/udp-reference-client --port " +
-      std::to_string(device.port()) + " --circle 50 --period 0.5 --rate 500 --duration 1";
-  FILE* pipe = popen(command.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  char line[256];
-  int forces = 0;
-  int checked = 0;
-  std::string summary;
-  while (std::fgets(line, sizeof(line), pipe) != nullptr) {
-    std::istringstream in(line);
-    std::string word;
-    in >> word;
-    if (word == "summary") summary = line;
-    if (word != "force") continue;
-    std::uint64_t echo = 0;
-    std::int64_t tick = 0;
-    double fx = 0, fy = 0, fz = 0;
-    unsigned flags = 0;
-    in >> echo >> tick >> fx >> fy >> fz >> flags;
-    ++forces;
-    if (flags != 0) continue;
-    // the client's circle: t = (n - 1) / rate, x = r cos, z = r sin
-    const double t = static_cast<double>(echo - 1) / 500.0;
-    const double phase = 2.0 * std::numbers::pi * t / 0.5;
-    const Eigen::Vector2d hip_u{50.0 * std::cos(phase) * 0.4, 50.0 * std::sin(phase) * 0.4};
-    EXPECT_NEAR(fx, spring_force(hip_u).x(), 1e-9) << line;
-    EXPECT_NEAR(fz, spring_force(hip_u).z(), 1e-9) << line;
-    EXPECT_GE(tick, 0);
-    ++checked;
-  }
-  EXPECT_EQ(pclose(pipe), 0);
+  const ClientRun run = run_reference_client(device.port(), "--duration 1", 0);
   servo.stop();
-  EXPECT_NE(summary.find("sent=500 received=500"), std::string::npos) << summary;
-  EXPECT_EQ(forces, 500);
-  EXPECT_GT(checked, 400);
+  EXPECT_EQ(run.status, 0);
+  EXPECT_NE(run.summary.find("sent=500 received=500"), std::string::npos) << run.summary;
+  EXPECT_EQ(run.forces, 500);
+  EXPECT_GT(run.checked, 400);
+}
+
+// its --bad: every fifth packet at x = 1e308 is dropped unanswered and
+// counted, and the forces of the others are those of their own positions
+TEST(UdpDevice, ReferenceClientBadPacketsAreDroppedUnansweredAndCounted) {
+  UdpDevice device(test_device());
+  device.start();
+  RealtimeLoop servo(servo_params());
+  servo.start([&](std::int64_t tick) {
+    device.write_force_N(spring_force(device.read_position_u(tick)));
+    return true;
+  });
+  const ClientRun run = run_reference_client(device.port(), "--duration 0.4 --bad huge:5", 5);
+  servo.stop();
+  EXPECT_EQ(run.status, 0);
+  EXPECT_NE(run.summary.find("sent=200 received=160"), std::string::npos) << run.summary;
+  EXPECT_NE(run.summary.find("bad=40"), std::string::npos) << run.summary;
+  EXPECT_EQ(run.forces, 160);
+  EXPECT_GT(run.checked, 120);
+  device.stop();
+  const UdpDeviceCounters c = device.counters();
+  EXPECT_EQ(c.received, 160u);
+  EXPECT_EQ(c.out_of_workspace, 40u);
+  EXPECT_EQ(c.dropped(), 40u);
 }
 
 }  // namespace

@@ -5,6 +5,8 @@
 
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "game/model_params.h"
 
 namespace hb::game {
@@ -13,6 +15,13 @@ void apply_config_file(const std::string& path, ModelParams& params);
 
 // the same, from text already read (`path` names it in errors)
 void apply_config_text(const std::string& text, const std::string& path, ModelParams& params);
+
+class JsonInput;
+
+// the same, from an object inside another file (a scenario's "config"):
+// errors name `in`'s file, the line and `prefix`.section.key
+void apply_config_json(const JsonInput& in, const nlohmann::json& doc, const std::string& prefix,
+                       ModelParams& params);
 
 // checks every parameter against its limits (defaults included); throws
 // InputError naming `source` and the key

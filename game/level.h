@@ -13,8 +13,13 @@
 
 namespace hb::game {
 
+// the most pits of a level and corners of a pit: what the player's view
+// can describe (game/player_view.cpp copies them), so none is ever cut
+inline constexpr int kMaxPits = haptics::kViewMaxPits;
+inline constexpr int kMaxPitCorners = haptics::kViewMaxPitCorners;
+
 struct Pit {
-  // a simple polygon in the board plane
+  // a convex polygon of 3..kMaxPitCorners corners in the board plane
   std::vector<Eigen::Vector2d> polygon_u;
   // edge i runs from vertex i to vertex i+1; the ball leaves only through it
   int entrance_edge = 0;

@@ -1,5 +1,8 @@
 #include "game/model_params.h"
 
+#include <cmath>
+#include <sstream>
+
 namespace hb::game {
 namespace {
 
@@ -52,6 +55,17 @@ void set_modified(ModelParams& p) {
 
 std::string_view to_string(GameVersion v) noexcept {
   return v == GameVersion::kOriginal ? "original" : "modified";
+}
+
+bool within(double v, const Range& r) noexcept {
+  if (!std::isfinite(v)) return false;
+  return (r.lo_open ? v > r.lo : v >= r.lo) && v <= r.hi;
+}
+
+std::string range_text(const Range& r) {
+  std::ostringstream s;
+  s << "in " << (r.lo_open ? "(" : "[") << r.lo << ", " << r.hi << "]";
+  return s.str();
 }
 
 ModelParams default_params(GameVersion version) {

@@ -47,4 +47,48 @@ struct ModelParams {
 // Tables A.1-A.3 for the version, under equal control (EC).
 ModelParams default_params(GameVersion version);
 
+// the values a parameter may take: [lo, hi], or (lo, hi] when lo_open.
+// Every numeric config and level field has one (docs/config.md,
+// docs/levels.md); a value outside is refused, never clamped.
+struct Range {
+  double lo = 0.0;
+  double hi = 0.0;
+  bool lo_open = false;
+};
+
+bool within(double v, const Range& r) noexcept;
+// "in (0, 1000]"
+std::string range_text(const Range& r);
+
+// the ranges, shared by the config and the level (the board and the ball
+// may be set in both). Bounds are where the model stops meaning anything
+// or Box2D (float positions, 1 ms steps) stops being stable; the reasons
+// are in docs/config.md.
+namespace ranges {
+inline constexpr Range kBoardSize_u{1.0, 1000.0};
+inline constexpr Range kBallRadius_u{0.05, 100.0};
+inline constexpr Range kMass_kg{0.001, 100.0};
+inline constexpr Range kWallThickness_u{0.1, 100.0};
+inline constexpr Range kRestitution{0.0, 1.0};
+inline constexpr Range kFriction{0.0, 10.0};
+// a position on (or near) the board, each axis
+inline constexpr Range kPosition_u{-1000.0, 1000.0};
+inline constexpr Range kSolverIterations{1.0, 100.0};
+inline constexpr Range kGravity_m_per_s2{0.1, 100.0};
+inline constexpr Range kMaxTilt_rad{0.0, 1.5, true};
+inline constexpr Range kSpring_N_per_u{0.0, 1000.0, true};
+inline constexpr Range kDamper_Ns_per_u{0.0, 1000.0};
+// the controller's PD: omega = sqrt(kp) and kd stay far below 1 / dt
+inline constexpr Range kControllerKp_per_s2{0.0, 10000.0};
+inline constexpr Range kControllerKd_per_s{0.0, 100.0};
+inline constexpr Range kStiffness_N_per_u{0.0, 100.0};
+inline constexpr Range kHandMass_kg{0.01, 100.0};
+inline constexpr Range kHandDamping_Ns_per_m{0.0, 10000.0};
+inline constexpr Range kHandStiffness_N_per_m{0.0, 100000.0};
+inline constexpr Range kMetresPerUnit{1e-5, 1.0};
+inline constexpr Range kReachRadius_u{0.01, 1000.0};
+inline constexpr Range kCylinderRadius_u{0.05, 100.0};
+inline constexpr Range kDistance_u{0.0, 1000.0};
+}  // namespace ranges
+
 }  // namespace hb::game

@@ -16,12 +16,15 @@ void init_game_view(const ServoParams& p, haptics::GameView& v) noexcept {
   // experiment II explained the mechanism to the players (L535); experiment I did not (L336)
   v.roles_explained = p.rules.version == GameVersion::kModified;
   v.obstacle_count = static_cast<int>(solid_obstacles(p.rules.targets, v.obstacles));
+  // and within the view's pits (kMaxPits)
   v.pit_count = std::min<int>(static_cast<int>(p.rules.pits.size()), haptics::kViewMaxPits);
   for (int i = 0; i < v.pit_count; ++i) {
     const Pit& pit = p.rules.pits[static_cast<std::size_t>(i)];
     haptics::ViewPit& vp = v.pits[static_cast<std::size_t>(i)];
-    vp.corner_count = std::min<int>(static_cast<int>(pit.polygon_u.size()), 4);
-    for (std::size_t c = 0; c < 4; ++c) {
+    // the level loader keeps a pit within the view's corners (kMaxPitCorners)
+    vp.corner_count =
+        std::min<int>(static_cast<int>(pit.polygon_u.size()), haptics::kViewMaxPitCorners);
+    for (std::size_t c = 0; c < vp.corners_u.size(); ++c) {
       vp.corners_u[c] = pit.polygon_u[std::min<std::size_t>(c, pit.polygon_u.size() - 1)];
     }
     vp.entrance_edge = pit.entrance_edge;

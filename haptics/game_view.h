@@ -11,8 +11,10 @@
 
 namespace hb::haptics {
 
-// the most pits and solid cylinders a view can describe
+// the most pits, corners of a pit and solid cylinders a view can describe;
+// the game's level loader refuses more (game/level.h), so nothing is cut
 inline constexpr int kViewMaxPits = 16;
+inline constexpr int kViewMaxPitCorners = 4;
 inline constexpr int kViewMaxObstacles = 16;
 
 // a solid cylinder the ball bumps into (the original game's cylinders)
@@ -24,7 +26,7 @@ struct ViewObstacle {
 struct ViewPit {
   // a convex quadrilateral or triangle in the board plane (unused corners
   // repeat the last one); the entrance edge runs from corner e to e+1
-  std::array<Eigen::Vector2d, 4> corners_u{};
+  std::array<Eigen::Vector2d, kViewMaxPitCorners> corners_u{};
   int corner_count = 0;
   int entrance_edge = 0;
   Eigen::Vector2d entrance_u{0.0, 0.0};

@@ -51,13 +51,44 @@ TEST(Config, RejectsUnknownKeysWrongTypesAndBadValuesWithTheirLine) {
       {"{\"board\": {\"velocity_iterations\": 2.5}}", 1, "board.velocity_iterations"},
       {"{\"board\": 3}", 1, "board"},
       {"{\n\n\"board\": {,}}", 3, ""},
-      {"{\"board\": {\"width_u\": 1e999}}", 0, ""},
+      {"{\"board\": {\"width_u\": 1e999}}", 1, "board.width_u"},
+      {"{\"hand\": {\n\"m_per_u\": 1e-999}}", 2, "hand.m_per_u"},
+      {"{\"board\": {\"width_u\": 40,\n\"width_u\": 50}}", 2, "board.width_u"},
+      {"{\"board\": {},\n\"tilt\": {},\n\"board\": {}}", 3, "board"},
+      {"{\"board\": {\"width_u\": 1e6}}", 1, "board.width_u"},
+      {"{\"board\": {\"friction\": 11}}", 1, "board.friction"},
+      {"{\"board\": {\"velocity_iterations\": 1e20}}", 1, "board.velocity_iterations"},
+      {"{\"board\": {\"position_iterations\": 5000000000}}", 1, "board.position_iterations"},
+      {"{\"board\": {\"position_iterations\": 0}}", 1, "board.position_iterations"},
+      {"{\"tilt\": {\"max_tilt_rad\": 0}}", 1, "tilt.max_tilt_rad"},
+      {"{\"negotiation\": {\"kp_ct_per_s2\": 1e7}}", 1, "negotiation.kp_ct_per_s2"},
+      {"{\"negotiation\": {\"kd_ct_per_s\": 101}}", 1, "negotiation.kd_ct_per_s"},
+      {"{\"stiffness\": {\"k_cn_N_per_u\": [0, 101]}}", 1, "stiffness.k_cn_N_per_u[1]"},
+      {"{\"hand\": {\"m_per_u\": 2}}", 1, "hand.m_per_u"},
+      {"{\"controller\": {\"path_u\": [[0, 0],\n[1e9, 0]]}}", 2, "controller.path_u[1][0]"},
+      {"{\"controller\": {\"loop\": 1}}", 1, "controller.loop"},
   };
   for (const Case& c : cases) {
     const InputError e = error_of(c.text);
     EXPECT_EQ(e.file(), "c.json") << c.text;
     EXPECT_EQ(e.line(), c.line) << c.text;
     EXPECT_EQ(e.field(), c.field) << c.text;
+  }
+}
+
+TEST(Config, EveryDefaultLiesInsideItsDocumentedRange) {
+  // validate_params checks every field against its range: the defaults pass,
+  // and a value just outside a bound is refused, never clamped
+  ModelParams p = default_params(GameVersion::kModified);
+  p.negotiation.kd_ct_per_s = ranges::kControllerKd_per_s.hi * 1.01;
+  EXPECT_THROW(validate_params(p, "x"), InputError);
+  p = default_params(GameVersion::kModified);
+  p.board.ball_start_u = {39.0, 0.0};  // the ball (radius 1.5) sticks out of the 80 u board
+  try {
+    validate_params(p, "x");
+    ADD_FAILURE() << "a ball outside the board was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "board.ball_start_u");
   }
 }
 

@@ -76,6 +76,51 @@ TEST(Level, RandomLayoutsLeaveEveryCylinderReachable) {
   }
 }
 
+TEST(Level, EveryOriginalSeedGivesAValidLayout) {
+  // the checks added for issue 10 (ball on a cylinder, pits) hold for every draw
+  for (std::uint64_t seed = 1; seed <= 400; ++seed) {
+    EXPECT_NO_THROW(load_level(default_level_path(GameVersion::kOriginal), seed)) << seed;
+  }
+  for (const char* fixed : {"/tests/scenarios/levels/modified_fixed.json",
+                            "/tests/scenarios/levels/original_fixed.json"}) {
+    EXPECT_NO_THROW(load_level(std::string(HB_SOURCE_DIR) + fixed, 1)) << fixed;
+  }
+}
+
+TEST(Level, RandomCylindersAreDrawnOffThePits) {
+  const std::string text = R"({"game": "original", "random_cylinders": {"count": 4},
+    "pits": [{"polygon_u": [[-14,-14],[-2,-14],[-2,-6],[-14,-6]], "entrance_edge": 0},
+             {"polygon_u": [[2,6],[14,6],[14,14],[2,14]], "entrance_edge": 0}]})";
+  for (std::uint64_t seed = 1; seed <= 50; ++seed)
+    EXPECT_NO_THROW(parse_level(text, "l.json", seed));
+}
+
+TEST(Level, ErrorsGiveTheLineOfTheField) {
+  try {
+    parse_level(
+        "{\"game\": \"modified\",\n \"cylinders\": [\n {\"centre_u\": [0, 0]},\n"
+        " {\"centre_u\": [1, 0]}]}",
+        "l.json", 1);
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "cylinders[1]");
+    EXPECT_EQ(e.line(), 4);
+  }
+  try {
+    parse_level("{\"game\": \"modified\",\n\"board\": {\"width_u\": 40,\n\"width_u\": 40}}",
+                "l.json", 1);
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_EQ(e.field(), "board.width_u");
+  }
+}
+
+TEST(Level, PitLimitsAreThoseOfThePlayersView) {
+  EXPECT_EQ(kMaxPits, haptics::kViewMaxPits);
+  EXPECT_EQ(kMaxPitCorners, static_cast<int>(haptics::ViewPit{}.corners_u.size()));
+}
+
 TEST(Level, RejectsBadLevelsNamingTheField) {
   struct Case {
     std::string text;
@@ -103,6 +148,49 @@ TEST(Level, RejectsBadLevelsNamingTheField) {
       {R"({"game": "modified", )" + kOneTarget + R"(, "colour": "red"})", "colour"},
       {R"({"game": "modified", "cylinders": [{"centre_u": "middle"}]})", "cylinders[0].centre_u"},
       {R"({"game": "chess", )" + kOneTarget + "}", "game"},
+      // issue 10 section 5
+      {R"({"game": "modified", )" + kOneTarget +
+           R"(, "pits": [{"polygon_u": [[20,-20],[30,-10],[30,-20],[20,-10]], "entrance_edge": 0}]})",
+       "pits[0].polygon_u"},
+      {R"({"game": "modified", )" + kOneTarget +
+           R"(, "pits": [{"polygon_u": [[8,8],[14,8],[14,14],[8,14]], "entrance_edge": 0}]})",
+       "pits[0].polygon_u"},
+      {R"({"game": "modified", )" + kOneTarget +
+           R"(, "pits": [{"polygon_u": [[-1,-1],[1,-1],[1,1]], "entrance_edge": 0}]})",
+       "pits[0].polygon_u"},
+      {R"({"game": "modified", )" + kOneTarget + R"(, "ball": {"start_u": [9, 9]}})",
+       "ball.start_u"},
+      {R"({"game": "modified", )" + kOneTarget +
+           R"(, "pits": [{"polygon_u": [[20,-20],[30,-20],[30,-10]], "entrance_edge": 0},
+                         {"polygon_u": [[30,-10],[20,-20],[30,-20]], "entrance_edge": 1}]})",
+       "pits[1].polygon_u"},
+      {R"({"game": "modified", )" + kOneTarget +
+           R"(, "pits": [{"polygon_u": [[20,-20],[30,-20],[30,-10]], "entrance_edge": 0},
+                         {"polygon_u": [[21,-20],[31,-20],[31,-10]], "entrance_edge": 1}]})",
+       "pits[1].polygon_u"},
+      {R"({"game": "modified", )" + kOneTarget +
+           R"(, "pits": [{"polygon_u": [[20,-20],[30,-20],[31,-15],[30,-10],[20,-10]], "entrance_edge": 0}]})",
+       "pits[0].polygon_u"},
+      {R"({"game": "modified", )" + kOneTarget +
+           R"(, "pits": [{"polygon_u": [[20,-20],[30,-20],[22,-18],[20,-10]], "entrance_edge": 0}]})",
+       "pits[0].polygon_u"},
+      {R"({"game": "modified", )" + kOneTarget + R"(, "board": {"width_u": 1e999}})",
+       "board.width_u"},
+      {R"({"game": "modified", )" + kOneTarget + R"(, "board": {"width_u": 50, "width_u": 60}})",
+       "board.width_u"},
+      {R"({"game": "modified", )" + kOneTarget + R"(, "board": {"width_u": 1001}})",
+       "board.width_u"},
+      {R"({"game": "modified", )" + kOneTarget + R"(, "ball": {"mass_kg": 101}})", "ball.mass_kg"},
+      {R"({"game": "original", "random_cylinders": {"count": 17}})", "random_cylinders.count"},
+      {R"({"game": "original", "random_cylinders": {"count": 2.5}})", "random_cylinders.count"},
+      {R"({"game": "original", "random_cylinders": {"radius_u": 3, "min_spacing_u": 5}})",
+       "random_cylinders.min_spacing_u"},
+      {R"({"game": "original", "random_cylinders": {"radius_u": 3, "margin_u": 2}})",
+       "random_cylinders.margin_u"},
+      {R"({"game": "original", "random_cylinders": {"radius_u": 3, "clear_of_start_u": 4}})",
+       "random_cylinders.clear_of_start_u"},
+      {R"({"game": "modified", )" + kOneTarget + R"(, "order": {"first": [5000000000]}})",
+       "order.first[0]"},
   };
   for (const Case& c : cases) {
     const InputError e = error_of(c.text);

@@ -9,12 +9,16 @@ add_library(hb_game
   json_input.cpp
   level.cpp
   log_csv.cpp
+  option_values.cpp
+  output_paths.cpp
   model_params.cpp
   player_view.cpp
   realtime_runner.cpp
+  recorded_run.cpp
   render_command.cpp
   frame_state.cpp
   rules.cpp
+  run_command.cpp
   run_setup.cpp
   scenario.cpp
   scene_builder.cpp

@@ -32,7 +32,7 @@ haptics::GuidanceCondition parse_condition(const std::string& name) {
   if (name == "EC") return GuidanceCondition::kEqualControl;
   if (name == "RE") return GuidanceCondition::kRoleExchange;
   if (name == "VHC") return GuidanceCondition::kVisuoHapticCues;
-  throw InputError("", 0, "--condition", "expected NG, EC, RE or VHC, got '" + name + "'");
+  throw InputError("", 0, "--condition", "expected NG, EC, RE or VHC, got " + quote(name));
 }
 
 const char* to_string(GuidanceCondition c) noexcept {
@@ -54,6 +54,10 @@ haptics::GameVariant variant_of(GameVersion v) noexcept {
                                      : haptics::GameVariant::kModified;
 }
 
+// the Premium 1.5's peak force (docs/devices.md): a higher threshold could
+// never be crossed, and --thresholds would silently switch exchanges off
+constexpr double kMaxFixedThreshold_N = 8.5;
+
 ConditionParams make_condition(const ConditionChoices& ch, ModelParams& model) {
   const haptics::GameVariant v = variant_of(model.version);
   ConditionParams c;
@@ -64,8 +68,9 @@ ConditionParams make_condition(const ConditionChoices& ch, ModelParams& model) {
   if (!exchanges) model.stiffness = stiffness_of(rp.human_end);
   if (ch.thresholds) {
     if (!exchanges) throw InputError("", 0, "--thresholds", "only RE and VHC exchange roles");
-    if (ch.thresholds->first > ch.thresholds->second || ch.thresholds->first < 0.0) {
-      throw InputError("", 0, "--thresholds", "expected 0 <= LOW <= HIGH");
+    if (ch.thresholds->first > ch.thresholds->second || ch.thresholds->first < 0.0 ||
+        ch.thresholds->second > kMaxFixedThreshold_N) {
+      throw InputError("", 0, "--thresholds", "expected 0 <= LOW <= HIGH <= 8.5 N");
     }
     haptics::fix_thresholds(rp, ch.thresholds->first, ch.thresholds->second);
   }

@@ -1,6 +1,7 @@
 #include "game/frame_state.h"
 
 #include <array>
+#include <cmath>
 #include <unordered_map>
 
 #include "game/input_error.h"
@@ -62,19 +63,38 @@ std::array<std::size_t, kFrameColumns.size()> column_indices(std::string_view he
   return idx;
 }
 
+// the whole-number columns and their ranges: a value outside would not
+// fit the frame's integer (and is no log this program wrote)
+struct WholeRange {
+  std::size_t column;
+  double min, max;
+};
+constexpr WholeRange kWholeColumns[] = {{17, 0, 1e6},  {18, -1, 31},  {19, 0, 4294967295.0},
+                                        {20, -1, 1e6}, {21, -1, 1e6}, {22, 0, 4},
+                                        {23, 0, 4}};
+
+double parse_field(std::string_view field, std::size_t c, int line, const std::string& path) {
+  double v = 0.0;
+  if (std::string_view(kFrameColumns[c]) == "countdown" && trim(field).empty()) return -1.0;
+  if (!parse_finite(field, v)) {
+    throw InputError(path, line, kFrameColumns[c], "not a number: " + quote(field));
+  }
+  for (const WholeRange& w : kWholeColumns) {
+    if (w.column == c && (v != std::floor(v) || v < w.min || v > w.max)) {
+      throw InputError(path, line, kFrameColumns[c],
+                       "not a whole number in range: " + quote(field));
+    }
+  }
+  return v;
+}
+
 FrameState parse_row(const std::vector<std::string_view>& f,
                      const std::array<std::size_t, kFrameColumns.size()>& idx, int line,
                      const std::string& path) {
   double v[kFrameColumns.size()];
   for (std::size_t c = 0; c < kFrameColumns.size(); ++c) {
     const std::string_view field = idx[c] < f.size() ? f[idx[c]] : std::string_view();
-    const bool empty_countdown =
-        std::string(kFrameColumns[c]) == "countdown" && trim(field).empty();
-    if (empty_countdown) {
-      v[c] = -1.0;
-    } else if (!parse_finite(field, v[c])) {
-      throw InputError(path, line, kFrameColumns[c], "not a number: '" + std::string(field) + "'");
-    }
+    v[c] = parse_field(field, c, line, path);
   }
   FrameState s;
   s.t_s = v[0];
@@ -107,8 +127,13 @@ std::vector<FrameState> read_frame_states(const std::string& path) {
   const auto idx = column_indices(lines.front(), path);
   std::vector<FrameState> out;
   for (std::size_t i = 1; i < lines.size(); ++i) {
-    if (trim(lines[i]).empty()) continue;
-    out.push_back(parse_row(split(lines[i], ','), idx, static_cast<int>(i) + 1, path));
+    // a '#' line marks how a failed run ended (docs/log-format.md)
+    if (trim(lines[i]).empty() || lines[i].front() == '#') continue;
+    const int line = static_cast<int>(i) + 1;
+    out.push_back(parse_row(split(lines[i], ','), idx, line, path));
+    if (out.size() > 1 && !(out.back().t_s > out[out.size() - 2].t_s)) {
+      throw InputError(path, line, "t", "time must increase from row to row");
+    }
   }
   if (out.empty()) throw InputError(path, 2, "row", "the log has no rows");
   return out;

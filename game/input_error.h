@@ -14,10 +14,12 @@ inline constexpr std::size_t kMaxQuotedChars = 60;
 
 // `value` in single quotes for an error message, cut to kMaxQuotedChars
 // with "..." and its full length when longer
+// (built by appending: GCC 12 warns falsely on "'" + std::string)
 inline std::string quote(std::string_view value) {
-  if (value.size() <= kMaxQuotedChars) return "'" + std::string(value) + "'";
-  return "'" + std::string(value.substr(0, kMaxQuotedChars)) + "...' (" +
-         std::to_string(value.size()) + " characters)";
+  std::string q(1, '\'');
+  if (value.size() <= kMaxQuotedChars) return q.append(value).append(1, '\'');
+  q.append(value.substr(0, kMaxQuotedChars)).append("...' (");
+  return q.append(std::to_string(value.size())).append(" characters)");
 }
 
 class InputError : public std::runtime_error {
@@ -27,11 +29,13 @@ class InputError : public std::runtime_error {
       : std::runtime_error(format(file, line, field, reason)),
         file_(std::move(file)),
         line_(line),
-        field_(std::move(field)) {}
+        field_(std::move(field)),
+        reason_(reason) {}
 
   const std::string& file() const noexcept { return file_; }
   int line() const noexcept { return line_; }
   const std::string& field() const noexcept { return field_; }
+  const std::string& reason() const noexcept { return reason_; }
 
  private:
   static std::string format(const std::string& file, int line, const std::string& field,
@@ -49,6 +53,7 @@ class InputError : public std::runtime_error {
   std::string file_;
   int line_;
   std::string field_;
+  std::string reason_;
 };
 
 }  // namespace hb::game

@@ -1,6 +1,7 @@
 #include "game/log_csv.h"
 
 #include <charconv>
+#include <cstdio>
 
 #include "game/frame_state.h"
 
@@ -94,6 +95,12 @@ std::size_t format_log_row(const Sample& s, char* buffer, std::size_t size) noex
 
 CsvLog::CsvLog(std::string path) : file_(std::move(path)) {
   file_.write(log_header() + "\n");
+}
+
+void CsvLog::mark_end(const char* reason, double t_s) {
+  char line[128];
+  std::snprintf(line, sizeof line, "# run ended: %s at t = %.3f s\n", reason, t_s);
+  file_.write(line);
 }
 
 void CsvLog::write(const Sample& s) noexcept {

@@ -22,6 +22,9 @@ class CsvLog {
   explicit CsvLog(std::string path);
   // formats into a preallocated buffer and hands it to a buffered FILE
   void write(const Sample& s) noexcept;
+  // the last line of the log of a run that did not end as asked (max time,
+  // failure, interrupt): "# run ended: REASON at t = T s" (docs/log-format.md)
+  void mark_end(const char* reason, double t_s);
   void commit() { file_.commit(); }
 
  private:

@@ -16,6 +16,7 @@ struct RenderChoices {
   RunChoices run;
   bool level_given = false;
   bool condition_given = false;
+  bool game_given = false;
   VideoChoices video;
 };
 

@@ -13,7 +13,7 @@ namespace hb::game {
 GameVersion parse_game(const std::string& name) {
   if (name == "original") return GameVersion::kOriginal;
   if (name == "modified") return GameVersion::kModified;
-  throw InputError("", 0, "--game", "expected original or modified, got '" + name + "'");
+  throw InputError("", 0, "--game", "expected original or modified, got " + quote(name));
 }
 
 RunSetup make_run_setup(const RunChoices& c) {
@@ -51,7 +51,7 @@ std::unique_ptr<haptics::Stylus> make_stylus(const RunChoices& c, const ServoPar
     if (!persona) {
       throw InputError(
           "", 0, "--persona",
-          "expected novice, expert, dominant, submissive or unaware, got '" + c.persona + "'");
+          "expected novice, expert, dominant, submissive or unaware, got " + quote(c.persona));
     }
     // the subject is drawn from the run's seed: one seed, one virtual subject
     return std::make_unique<haptics::SimulatedPlayer>(haptics::draw_subject(*persona, c.seed),
@@ -61,7 +61,7 @@ std::unique_ptr<haptics::Stylus> make_stylus(const RunChoices& c, const ServoPar
   const std::string prefix = "scripted:";
   if (c.stylus.rfind(prefix, 0) != 0 || c.stylus.size() == prefix.size()) {
     throw InputError("", 0, "--stylus",
-                     "expected scripted:PATH or simulated, got '" + c.stylus + "'");
+                     "expected scripted:PATH, simulated or udp:PORT, got " + quote(c.stylus));
   }
   haptics::StylusScript script = load_stylus_script(c.stylus.substr(prefix.size()));
   return std::make_unique<haptics::ScriptedStylus>(std::move(script), m.hand, m.negotiation.dt_s,

@@ -11,9 +11,8 @@ haptics::ScriptMode parse_header(std::string_view line, const std::string& path)
   for (std::string_view f : split(line, ',')) names += std::string(trim(f)) + ",";
   if (names == "t,x,z,") return haptics::ScriptMode::kPosition;
   if (names == "t,fx,fz,") return haptics::ScriptMode::kForce;
-  throw InputError(
-      path, 1, "header",
-      "expected 't,x,z' (positions) or 't,fx,fz' (forces), got '" + std::string(trim(line)) + "'");
+  throw InputError(path, 1, "header",
+                   "expected 't,x,z' (positions) or 't,fx,fz' (forces), got " + quote(trim(line)));
 }
 
 haptics::ScriptSample parse_row(std::string_view line, int line_no, const std::string& path,
@@ -28,9 +27,8 @@ haptics::ScriptSample parse_row(std::string_view line, int line_no, const std::s
   double v[3];
   for (int i = 0; i < 3; ++i) {
     if (!parse_finite(fields[static_cast<std::size_t>(i)], v[i])) {
-      throw InputError(
-          path, line_no, names[i],
-          "not a finite number: '" + std::string(trim(fields[static_cast<std::size_t>(i)])) + "'");
+      throw InputError(path, line_no, names[i],
+                       "not a finite number: " + quote(trim(fields[static_cast<std::size_t>(i)])));
     }
   }
   return {v[0], {v[1], v[2]}};

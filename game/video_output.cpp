@@ -48,7 +48,7 @@ void parse_size(const std::string& text, VideoChoices& c) {
       !parse_finite(std::string_view(text).substr(x + 1), h) || w < 16 || h < 16 || w > 7680 ||
       h > 4320 || w != std::floor(w) || h != std::floor(h)) {
     throw InputError("", 0, "--size",
-                     "expected WxH in pixels (16..7680 x 16..4320), got '" + text + "'");
+                     "expected WxH in pixels (16..7680 x 16..4320), got " + quote(text));
   }
   c.width_px = static_cast<int>(w);
   c.height_px = static_cast<int>(h);

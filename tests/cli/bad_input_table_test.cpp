@@ -4,6 +4,7 @@
 // was before the command (no file added, removed or changed).
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <map>
 #include <set>
 
@@ -15,8 +16,8 @@ namespace {
 
 std::vector<BadCase> all_cases() {
   std::vector<BadCase> all;
-  for (auto table : {cli_option_cases, output_clash_cases, script_cases, config_cases,
-                     level_cases, scenario_cases, render_cases}) {
+  for (auto table : {cli_option_cases, output_clash_cases, script_cases, config_cases, level_cases,
+                     scenario_cases, render_cases}) {
     for (BadCase& c : table()) all.push_back(std::move(c));
   }
   return all;
@@ -28,12 +29,18 @@ std::string quoted(const std::filesystem::path& p) {
   return q;
 }
 
-// @NAME -> the quoted path of NAME in `dir`, {src} -> the source tree
+// @NAME -> the quoted path of NAME in `dir`, {src} -> the source tree,
+// {bin} -> the hapticboard binary
 std::string expand(const std::string& text, const std::filesystem::path& dir, bool quote) {
   std::string out;
   for (std::size_t i = 0; i < text.size(); ++i) {
     if (text.compare(i, 5, "{src}") == 0) {
       out += HB_SOURCE_DIR;
+      i += 4;
+      continue;
+    }
+    if (text.compare(i, 5, "{bin}") == 0) {
+      out += HB_BINARY;
       i += 4;
       continue;
     }
@@ -70,6 +77,10 @@ TEST_P(BadInputTable, IsRefusedWithOneLineAndLeavesEverythingAsItWas) {
     std::filesystem::create_directories((dir / name).parent_path());
     write_file(dir / name, expand(text, dir, false));
   }
+  if (!c.setup.empty()) {
+    const std::string cmd = "cd " + quoted(dir) + " && " + expand(c.setup, dir, true);
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << c.setup;
+  }
   const auto before = snapshot(dir);
   const Result r = run_hapticboard(expand(c.args, dir, true));
   EXPECT_EQ(r.status, c.status) << c.args << "\n" << r.err;
@@ -83,16 +94,19 @@ TEST_P(BadInputTable, IsRefusedWithOneLineAndLeavesEverythingAsItWas) {
   std::filesystem::remove_all(dir);
 }
 
-INSTANTIATE_TEST_SUITE_P(All, BadInputTable, ::testing::ValuesIn(all_cases()),
-                         [](const auto& info) { return info.param.name; });
+std::string case_name(const ::testing::TestParamInfo<BadCase>& row) {
+  return row.param.name;
+}
 
-// issue 10's goal: at least 200 distinct bad inputs (same command and
-// files count once), every name unique
+INSTANTIATE_TEST_SUITE_P(All, BadInputTable, ::testing::ValuesIn(all_cases()), case_name);
+
+// issue 10's goal: at least 200 distinct bad inputs (same setup, command
+// and files count once), every name unique
 TEST(BadInputTableSize, HoldsAtLeastTwoHundredDistinctInputs) {
   std::set<std::string> names, inputs;
   for (const BadCase& c : all_cases()) {
     EXPECT_TRUE(names.insert(c.name).second) << "duplicate name " << c.name;
-    std::string key = c.args;
+    std::string key = c.setup + "\n" + c.args;
     for (const auto& [name, text] : c.files) key += "\n" + name + "\n" + text;
     EXPECT_TRUE(inputs.insert(key).second) << "duplicate input " << c.name;
   }

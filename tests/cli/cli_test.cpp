@@ -76,9 +76,10 @@ TEST_F(BadInput, ConfigKeysAndValues) {
   expect_config_rejected("{\n  \"board\": {\n    \"ball_mas_kg\": 1\n  }\n}\n",
                          {"c.json:3", "board.ball_mas_kg", "unknown key"});
   expect_config_rejected("{\"negotiation\": {\"k_on_N_per_u\": -0.5}}",
-                         {"c.json:1", "negotiation.k_on_N_per_u", "> 0"});
-  expect_config_rejected("{\"hand\": {\"mass_kg\": 0}}", {"c.json:1", "hand.mass_kg", "> 0"});
-  expect_config_rejected("{\"hand\": {\"mass_kg\": 1e999}}", {"c.json", "JSON"});
+                         {"c.json:1", "negotiation.k_on_N_per_u", "must be in"});
+  expect_config_rejected("{\"hand\": {\"mass_kg\": 0}}",
+                         {"c.json:1", "hand.mass_kg", "must be in"});
+  expect_config_rejected("{\"hand\": {\"mass_kg\": 1e999}}", {"c.json:1", "too large"});
   expect_config_rejected("{\"hand\": {\"mass_kg\": NaN}}", {"c.json:1", "not valid JSON"});
   expect_rejected(
       "--stylus scripted:" + path("ok.csv") + " --duration 1 --config " + path("none.json"),
@@ -97,11 +98,27 @@ TEST_F(BadInput, Options) {
   expect_rejected("--duration 1", {"--stylus"});
 }
 
-TEST_F(BadInput, UnwritableLogFolder) {
+// --log, --events and --summary make their missing folders, as --video does
+TEST(Outputs, MissingFoldersOfTheLogEventsAndSummaryAreCreated) {
+  const auto dir = fresh_dir("parent_folders");
+  write_file(dir / "ok.csv", "t,x,z\n0,0,0\n1,5,0\n");
+  const std::string d = std::string(1, '\'').append(dir.string());
+  const Result r = run_hapticboard("run --stylus scripted:" + d + "/ok.csv' --duration 0.1 --log " +
+                                   d + "/a/b/log.csv' --events " + d + "/c/e.jsonl' --summary " +
+                                   d + "/d/e/f/s.json'");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::is_regular_file(dir / "a/b/log.csv"));
+  EXPECT_TRUE(std::filesystem::is_regular_file(dir / "c/e.jsonl"));
+  EXPECT_TRUE(std::filesystem::is_regular_file(dir / "d/e/f/s.json"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST_F(BadInput, LogFolderThatCannotBeMade) {
   const Result r = run_hapticboard("run --stylus scripted:" + path("ok.csv") +
-                                   " --duration 1 --log " + path("no/such/dir/log.csv"));
+                                   " --duration 1 --log " + path("ok.csv/dir/log.csv"));
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("no/such/dir/log.csv"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("ok.csv/dir/log.csv"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("cannot create its folder"), std::string::npos) << r.err;
 }
 
 TEST_F(BadInput, LevelFiles) {
@@ -110,7 +127,8 @@ TEST_F(BadInput, LevelFiles) {
              " \"via_points\": [], \"colour\": 1}\n");
   const std::string stylus = "--stylus scripted:" + path("ok.csv") + " --duration 1";
   expect_rejected(stylus + " --level " + path("l.json"), {"l.json:3", "colour", "unknown key"});
-  write_file(dir_ / "l.json", "{\"game\": \"modified\", \"cylinders\": [{\"centre_u\": [0, 0]}]}");
+  write_file(dir_ / "l.json",
+             "{\"game\": \"modified\", \"cylinders\": [{\"centre_u\": [20, 20]}]}");
   expect_rejected(stylus + " --level " + path("l.json"), {"l.json", "via_points"});
   expect_rejected(stylus + " --level " + path("none.json"), {"none.json", "cannot open"});
   expect_rejected(stylus + " --game original --level '" + std::string(HB_SOURCE_DIR) +
@@ -139,9 +157,10 @@ TEST_F(BadInput, MaxTimeStopsAnEndlessRunAndKeepsWhatWasRecorded) {
   EXPECT_NE(r.err.find("max time"), std::string::npos) << r.err;
   const std::string summary = read_file(dir_ / "out/s.json");
   EXPECT_NE(summary.find("\"ended\": \"max_time\""), std::string::npos) << summary;
-  // 5 s: a header and 5000 rows
+  // 5 s: a header, 5000 rows and the line that marks the end (docs/log-format.md)
   const std::string log = read_file(dir_ / "out/l.csv");
-  EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 5001);
+  EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 5002);
+  EXPECT_NE(log.find("\n# run ended: max_time at t = 4.999 s\n"), std::string::npos);
 }
 
 TEST(Cli, EverySubcommandHasHelp) {

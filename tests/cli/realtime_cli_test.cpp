@@ -25,17 +25,21 @@ std::string quoted(const std::filesystem::path& p) {
   return q;
 }
 
+// the rows of a log, without its header and its end mark
 std::size_t rows_of(const std::string& csv) {
-  return static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n')) - 1;
+  const auto lines = static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n'));
+  return lines - 1 - (csv.find("\n#") != std::string::npos ? 1 : 0);
 }
 
-// every row has as many fields as the header
+// every row has as many fields as the header; a run that did not end as
+// asked ends with one '#' line saying how (docs/log-format.md)
 bool whole_rows(const std::string& csv) {
   std::size_t expected = 0;
   std::size_t start = 0;
   while (start < csv.size()) {
     const std::size_t end = csv.find('\n', start);
     if (end == std::string::npos) return false;  // a cut row
+    if (csv[start] == '#') return end + 1 == csv.size();
     const auto fields = std::count(csv.begin() + static_cast<long>(start),
                                    csv.begin() + static_cast<long>(end), ',');
     if (expected == 0) expected = static_cast<std::size_t>(fields);
@@ -138,10 +142,11 @@ TEST(RealtimeCli, NetworkDeviceDrivesTheHipAndItsSilenceEndsTheRun) {
   const int port = 47000 + static_cast<int>(::getpid() % 1000);
   const pid_t game =
       spawn("run --stylus udp:" + std::to_string(port) + " --realtime --duration 30 --log " +
-            quoted(dir / "log.csv") + " --events " + quoted(dir / "e.jsonl"));
+            quoted(dir / "log.csv") + " --events " + quoted(dir / "e.jsonl") + " --summary " +
+            quoted(dir / "s.json"));
   ::usleep(500 * 1000);
   const std::string client = "python3 '" + kSource + "/scripts/udp-reference-client' --port " +
-                             std::to_string(port) + " --duration 2 --circle 40 > " +
+                             std::to_string(port) + " --duration 2 --circle 40 --bad huge:5 > " +
                              quoted(dir / "client.txt") + " 2>&1";
   EXPECT_EQ(std::system(client.c_str()), 0);
   // the client stopped: the device times out, the force goes to zero, the run ends
@@ -159,6 +164,11 @@ TEST(RealtimeCli, NetworkDeviceDrivesTheHipAndItsSilenceEndsTheRun) {
   EXPECT_GT(std::hypot(hip_x, hip_z), 5.0) << hip_x << ", " << hip_z;
   EXPECT_NE(read_file(dir / "e.jsonl").find("the device stopped sending"), std::string::npos);
   EXPECT_NE(read_file(dir / "client.txt").find("force"), std::string::npos);
+  // every 5th datagram was 1e308 away: dropped and counted in the summary, the others drove the HIP
+  const auto udp = nlohmann::json::parse(read_file(dir / "s.json"))["realtime"]["udp"];
+  EXPECT_GT(udp["out_of_workspace"].get<int>(), 100) << udp.dump();
+  EXPECT_EQ(udp["dropped"], udp["out_of_workspace"]) << udp.dump();
+  EXPECT_GT(udp["received"].get<int>(), 3 * udp["out_of_workspace"].get<int>()) << udp.dump();
   std::filesystem::remove_all(dir);
 }
 

@@ -42,7 +42,10 @@ class InputError : public std::runtime_error {
                             const std::string& reason) {
     std::string s = file;
     if (line > 0) s.append(":").append(std::to_string(line));
-    for (const std::string* part : {&field, &reason}) {
+    // a field named by the input itself (an unknown key) may be of any length
+    const std::string shown_field =
+        field.size() <= kMaxQuotedChars ? field : field.substr(0, kMaxQuotedChars) + "...";
+    for (const std::string* part : {&shown_field, &reason}) {
       if (part->empty()) continue;
       if (!s.empty()) s.append(": ");
       s.append(*part);

@@ -405,13 +405,9 @@ int run_scenarios(const std::vector<std::string>& files, std::FILE* out, std::FI
       ++failed;
     }
   }
-  // one bad file alone is refused as any bad input is: its line, exit 2,
-  // nothing else; with more files the totals always end the output
-  if (files.size() > 1 || bad == 0) {
-    std::fprintf(out, "%d passed, %d failed", passed, failed + bad);
-    if (bad > 0) std::fprintf(out, " (%d of them bad input)", bad);
-    std::fprintf(out, "\n");
-  }
+  // the totals always end the output, bad files counted as failed
+  if (bad > 0) std::fprintf(out, "%d of the files are bad input (not played)\n", bad);
+  std::fprintf(out, "%d passed, %d failed\n", passed, failed + bad);
   std::fflush(out);
   std::fflush(err);
   if (bad > 0) return 2;

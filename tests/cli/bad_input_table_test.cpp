@@ -1,6 +1,6 @@
 // Every row of the bad-input tables (bad_inputs/*.cpp) through the real
 // binary: exit 2 (or the row's status), one line on stderr holding every
-// expected piece, nothing on stdout, and the case's folder exactly as it
+// expected piece, nothing on stdout (but scenario's totals), and the case's folder exactly as it
 // was before the command (no file added, removed or changed).
 #include <gtest/gtest.h>
 
@@ -13,6 +13,10 @@
 
 namespace hb::test {
 namespace {
+
+// risk: a longer message is no longer one readable line; the paths of the
+// case folders (about 40 characters) appear in it up to three times
+constexpr std::size_t kMaxLineChars = 600;
 
 std::vector<BadCase> all_cases() {
   std::vector<BadCase> all;
@@ -85,11 +89,13 @@ TEST_P(BadInputTable, IsRefusedWithOneLineAndLeavesEverythingAsItWas) {
   const Result r = run_hapticboard(expand(c.args, dir, true));
   EXPECT_EQ(r.status, c.status) << c.args << "\n" << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  // values are quoted to 60 characters: no line grows with the input
+  EXPECT_LT(r.err.size(), kMaxLineChars) << r.err.substr(0, kMaxLineChars);
   for (const std::string& piece : c.expected) {
     EXPECT_NE(r.err.find(expand(piece, dir, false)), std::string::npos)
         << "'" << piece << "' not in: " << r.err;
   }
-  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_EQ(r.out, c.expected_out);
   EXPECT_EQ(snapshot(dir), before) << "the command changed its folder: " << c.args;
   std::filesystem::remove_all(dir);
 }

@@ -83,7 +83,7 @@ TEST_F(Scenario, ABadFileDoesNotStopTheOthersAndTheTotalsEndTheOutput) {
   EXPECT_EQ(r.status, 2);  // bad input outranks a failure
   EXPECT_NE(r.out.find("PASS " + good), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("FAIL " + failing), std::string::npos) << r.out;
-  const std::string totals = "1 passed, 2 failed (1 of them bad input)\n";
+  const std::string totals = "1 of the files are bad input (not played)\n1 passed, 2 failed\n";
   ASSERT_GE(r.out.size(), totals.size());
   EXPECT_EQ(r.out.substr(r.out.size() - totals.size()), totals) << r.out;
   EXPECT_NE(r.err.find("bad.json:4: expect_events[0].type"), std::string::npos) << r.err;
@@ -97,10 +97,10 @@ TEST_F(Scenario, FailuresWithoutBadInputExitOne) {
   EXPECT_NE(r.out.find("1 passed, 1 failed\n"), std::string::npos) << r.out;
 }
 
-TEST_F(Scenario, OneBadFileAloneIsRefusedAsAnyBadInput) {
+TEST_F(Scenario, OneBadFileAloneIsRefusedAndStillTotalled) {
   const Ran r = run({write("bad.json", "\"expect_state\": [{\"t\": 1}]")});
   EXPECT_EQ(r.status, 2);
-  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_EQ(r.out, "1 of the files are bad input (not played)\n0 passed, 1 failed\n");
   EXPECT_NE(r.err.find("expect_state[0]: names no state field"), std::string::npos) << r.err;
 }
 

@@ -32,7 +32,8 @@ struct BadCase {
   std::string args;                                        // after `hapticboard `
   std::vector<std::string> expected;                       // pieces of the one stderr line
   int status = 2;                                          // the exit status asked for
-  std::string setup;  // a shell command run in the case's folder first (links, modes)
+  std::string setup;         // a shell command run in the case's folder first (links, modes)
+  std::string expected_out;  // all of stdout (empty for every command but scenario's totals)
 };
 
 // gtest names a row by its name, not its bytes

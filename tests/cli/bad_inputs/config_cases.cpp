@@ -23,6 +23,11 @@ BadCase field(const std::string& name, const std::string& section, const std::st
 
 std::vector<BadCase> config_cases() {
   return {
+      // a key of any length is named in a bounded line
+      config("key_100000_chars", "{\"board\": {\"" + std::string(100000, 'k') + "\": 1}}\n",
+             {"board.kkkk", "unknown key"}),
+      field("string_100000_chars", "board", "width_u", "\"" + std::string(100000, 'w') + "\"",
+            {"expected a number"}),
       field("width_huge", "board", "width_u", "1e6", {"[1, 1000]"}),
       field("depth_zero", "board", "depth_u", "0"),
       field("ball_radius_huge", "board", "ball_radius_u", "500"),

@@ -14,7 +14,9 @@ std::string scenario(const std::string& tail) {
 
 BadCase sc(const std::string& name, const std::string& text, std::vector<std::string> expected) {
   expected.insert(expected.begin(), "s.json");
-  return {"scenario_" + name, {{"s.json", text}}, "scenario @s.json", std::move(expected)};
+  BadCase c{"scenario_" + name, {{"s.json", text}}, "scenario @s.json", std::move(expected)};
+  c.expected_out = "1 of the files are bad input (not played)\n0 passed, 1 failed\n";
+  return c;
 }
 
 // one expect_state entry

@@ -328,50 +328,69 @@ void parse_choices(RunOptions& o) {
 }  // namespace
 
 void add_video_options(CLI::App& app, VideoChoices& v, std::string& size, std::string& fps) {
-  app.add_option("--frames", v.frames_dir, "write a PNG sequence into this folder");
+  app.add_option("--frames", v.frames_dir, "write a PNG sequence into this folder (default none)")
+      ->type_name("DIR");
   app.add_option("--video", v.video_path,
-                 "write an H.264 video: .mp4, .m4v, .mov or .mkv (needs ffmpeg)");
-  app.add_option("--fps", fps, "frames per second of the picture, 1..1000 (default 30)");
-  app.add_option("--size", size, "WxH in pixels, 16..7680 x 16..4320, even (default 1280x720)");
-  app.add_flag("--overlay", v.overlay, "draw HIP, NIP, CIP, springs, path and forces");
+                 "write an H.264 video: .mp4, .m4v, .mov or .mkv (needs ffmpeg; default none)")
+      ->type_name("PATH");
+  app.add_option("--fps", fps, "frames per second of the picture, 1..1000 (default 30)")
+      ->type_name("N");
+  app.add_option("--size", size, "WxH in pixels, 16..7680 x 16..4320, even (default 1280x720)")
+      ->type_name("WxH");
+  app.add_flag("--overlay", v.overlay,
+               "draw HIP, NIP, CIP, springs, path and forces (default off)");
 }
 
 void add_run_options(CLI::App& run, RunOptions& o) {
   run.add_option("--stylus", o.choices.stylus,
                  "what moves the HIP: scripted:PATH (a CSV script), simulated (a player) or "
                  "udp:PORT (a device, with --realtime; docs/device-protocol.md)")
-      ->required();
+      ->required()
+      ->type_name("KIND");
   run.add_option("--persona", o.choices.persona,
-                 "the simulated player: novice (default), expert, dominant, submissive, unaware");
+                 "the simulated player: novice (default), expert, dominant, submissive, unaware")
+      ->type_name("NAME");
   run.add_option("--game", o.game,
-                 "original or modified: picks the default level (default modified)");
+                 "original or modified: picks the default level (default modified)")
+      ->type_name("NAME");
   run.add_option("--level", o.choices.level_path,
-                 "a level file (docs/levels.md; default the game's level in assets/levels/)");
+                 "a level file (docs/levels.md; default the game's level in assets/levels/)")
+      ->type_name("PATH");
   run.add_option("--trials", o.trials,
-                 "end after this many trials, 1..10000 (default 1, or none with --duration)");
+                 "end after this many trials, 1..10000 (default 1, or none with --duration)")
+      ->type_name("N");
   run.add_option("--duration", o.duration,
-                 "end after this many simulated seconds, 0.001..1e6 (default: play the trials)");
+                 "end after this many simulated seconds, 0.001..1e6 (default: play the trials)")
+      ->type_name("S");
   run.add_option("--max-time", o.max_time,
                  "simulated seconds, 0.001..1e6, after which unfinished trials fail the run "
-                 "(default 1800)");
-  run.add_option("--seed", o.seed, "seed of every random choice, 0..2^64-1 (default 1)");
+                 "(default 1800)")
+      ->type_name("S");
+  run.add_option("--seed", o.seed, "seed of every random choice, 0..2^64-1 (default 1)")
+      ->type_name("N");
   run.add_option("--condition", o.choices.condition,
-                 "guidance: NG, EC (default), RE or VHC (docs/conditions.md)");
+                 "guidance: NG, EC (default), RE or VHC (docs/conditions.md)")
+      ->type_name("NAME");
   run.add_option("--thresholds", o.thresholds,
                  "LOW,HIGH: fix the role-exchange force thresholds (N), RE and VHC only "
-                 "(default: calibrated)");
+                 "(default: calibrated)")
+      ->type_name("LOW,HIGH");
   run.add_flag("--practice", o.choices.practice,
                "modified game: play one no-guidance practice game first (default off)");
   run.add_option("--config", o.choices.config_path,
-                 "JSON file overriding model parameters (docs/config.md; default none)");
-  run.add_option("--log", o.log, "write the 1 kHz log to this CSV file (default none)");
-  run.add_option("--events", o.events, "write the events to this JSON Lines file (default none)");
-  run.add_option("--summary", o.summary,
-                 "write the run's summary to this JSON file (default none)");
+                 "JSON file overriding model parameters (docs/config.md; default none)")
+      ->type_name("PATH");
+  run.add_option("--log", o.log, "write the 1 kHz log to this CSV file (default none)")
+      ->type_name("PATH");
+  run.add_option("--events", o.events, "write the events to this JSON Lines file (default none)")
+      ->type_name("PATH");
+  run.add_option("--summary", o.summary, "write the run's summary to this JSON file (default none)")
+      ->type_name("PATH");
   add_video_options(run, o.video, o.size, o.fps);
   run.add_flag("--realtime", o.realtime,
                "run the servo at 1 kHz of wall-clock time (docs/realtime.md; default off)");
-  run.add_option("--bind", o.bind, "the address a udp:PORT device listens on (default 127.0.0.1)");
+  run.add_option("--bind", o.bind, "the address a udp:PORT device listens on (default 127.0.0.1)")
+      ->type_name("ADDRESS");
 }
 
 std::set<std::string> given_options(const CLI::App& app) {

@@ -4,12 +4,36 @@
 // Columns, units and signs: docs/log-format.md.
 
 #include <array>
+#include <span>
 #include <string>
 
 #include "game/atomic_file.h"
 #include "game/servo.h"
 
 namespace hb::game {
+
+struct FrameState;
+
+// one column of the log: the one list the writer prints and the reader
+// (read_frame_states) reads back by name, so the two cannot drift
+struct LogColumn {
+  const char* name;
+  double (*value)(const Sample&);
+  // a column that may be empty: whether it has a value at this tick; an
+  // empty field reads back as `empty_value`
+  bool (*present)(const Sample&) = nullptr;
+  double empty_value = 0.0;
+  // the frame state's field the column fills when read back; null: none
+  void (*to_frame)(FrameState&, double) = nullptr;
+  // a whole-number column's range: a value outside (or with a fraction)
+  // would not fit the frame's integer and is no log this program wrote
+  bool whole = false;
+  double min = 0.0;
+  double max = 0.0;
+};
+
+// every column, in order
+std::span<const LogColumn> log_columns() noexcept;
 
 // the column names, in order
 std::string log_header();

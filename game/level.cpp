@@ -14,6 +14,7 @@
 #include "game/rules.h"
 #include "game/text_file.h"
 #include "haptics/path_planner.h"
+#include "haptics/polygon.h"
 
 namespace hb::game {
 namespace {
@@ -113,7 +114,7 @@ double distance_to_edges(const std::vector<Eigen::Vector2d>& poly, const Eigen::
 
 // whether a disc shares area with the polygon (touching is no overlap)
 bool disc_overlaps(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& c, double r) {
-  return inside_polygon(poly, c) || distance_to_edges(poly, c) < r;
+  return haptics::inside_polygon(poly, c) || distance_to_edges(poly, c) < r;
 }
 
 bool disc_overlaps_any_pit(const Level& level, const Eigen::Vector2d& c, double r) {
@@ -531,18 +532,6 @@ void apply_level(const Level& level, ModelParams& params) {
   params.board.gates.clear();
   for (const Pit& pit : level.pits)
     params.board.gates.push_back({pit.polygon_u, pit.entrance_edge});
-}
-
-bool inside_polygon(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& p) {
-  bool inside = false;
-  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
-    const Eigen::Vector2d &a = poly[i], &b = poly[j];
-    if ((a.y() > p.y()) != (b.y() > p.y()) &&
-        p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x()) {
-      inside = !inside;
-    }
-  }
-  return inside;
 }
 
 }  // namespace hb::game

@@ -76,7 +76,4 @@ void apply_level(const Level& level, ModelParams& params);
 std::size_t solid_obstacles(const std::vector<physics::Cylinder>& cylinders,
                             std::array<haptics::ViewObstacle, haptics::kViewMaxObstacles>& out);
 
-// whether p lies inside the polygon (even-odd rule)
-bool inside_polygon(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& p);
-
 }  // namespace hb::game

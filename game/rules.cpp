@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "haptics/polygon.h"
 #include "haptics/segment.h"
 
 namespace hb::game {
@@ -140,7 +141,7 @@ void pit_rules(const RulesParams& p, RulesState& s, physics::Board& board, doubl
                RulesOutput& out) {
   const Eigen::Vector2d ball = board.ball().position_u;
   if (s.in_pit >= 0) {
-    if (inside_polygon(p.pits[static_cast<std::size_t>(s.in_pit)].polygon_u, ball)) return;
+    if (haptics::inside_polygon(p.pits[static_cast<std::size_t>(s.in_pit)].polygon_u, ball)) return;
     Event e = event_at(EventType::kPitExit, t_s, s, ball);
     e.pit = s.in_pit;
     emit(out, e);
@@ -149,7 +150,7 @@ void pit_rules(const RulesParams& p, RulesState& s, physics::Board& board, doubl
     return;
   }
   for (std::size_t i = 0; i < p.pits.size(); ++i) {
-    if (!inside_polygon(p.pits[i].polygon_u, ball)) continue;
+    if (!haptics::inside_polygon(p.pits[i].polygon_u, ball)) continue;
     Event e = event_at(EventType::kFault, t_s, s, ball);
     e.pit = static_cast<int>(i);
     e.count = s.collected;  // targets undone

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "haptics/polygon.h"
 #include "haptics/segment.h"
 
 namespace hb::haptics {
@@ -79,19 +80,10 @@ void perceive_original(const PlayerParams& p, const GameView& v, Percept& out) n
   out.zone = gap < radius_u ? PlayZone::kHandover : PlayZone::kOpen;
 }
 
-// even-odd rule, as the game decides a fall (game/level.h inside_polygon)
+// the game's own even-odd test (haptics/polygon.h), on the view's corners
 bool inside(const ViewPit& pit, const Eigen::Vector2d& p) noexcept {
-  bool in = false;
-  const int n = pit.corner_count;
-  for (int i = 0, j = n - 1; i < n; j = i++) {
-    const Eigen::Vector2d& a = pit.corners_u[static_cast<std::size_t>(i)];
-    const Eigen::Vector2d& b = pit.corners_u[static_cast<std::size_t>(j)];
-    if ((a.y() > p.y()) != (b.y() > p.y()) &&
-        p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x()) {
-      in = !in;
-    }
-  }
-  return in;
+  return inside_polygon(std::span(pit.corners_u.data(), static_cast<std::size_t>(pit.corner_count)),
+                        p);
 }
 
 int delay_ticks(double delay_s, double dt_s) noexcept {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "game/input_error.h"
+#include "haptics/polygon.h"
 
 namespace hb::game {
 namespace {
@@ -177,12 +178,12 @@ TEST(TargetOrder, DifferentSeedsGiveDifferentSessions) {
 
 TEST(Polygon, InsideTest) {
   const std::vector<Eigen::Vector2d> square = {{0, 0}, {4, 0}, {4, 4}, {0, 4}};
-  EXPECT_TRUE(inside_polygon(square, {2, 2}));
-  EXPECT_FALSE(inside_polygon(square, {5, 2}));
-  EXPECT_FALSE(inside_polygon(square, {2, -0.1}));
+  EXPECT_TRUE(haptics::inside_polygon(square, {2, 2}));
+  EXPECT_FALSE(haptics::inside_polygon(square, {5, 2}));
+  EXPECT_FALSE(haptics::inside_polygon(square, {2, -0.1}));
   const std::vector<Eigen::Vector2d> tilted = {{0, 0}, {10, 10}, {8, 12}, {-2, 2}};
-  EXPECT_TRUE(inside_polygon(tilted, {4, 5}));
-  EXPECT_FALSE(inside_polygon(tilted, {6, 2}));
+  EXPECT_TRUE(haptics::inside_polygon(tilted, {4, 5}));
+  EXPECT_FALSE(haptics::inside_polygon(tilted, {6, 2}));
 }
 
 }  // namespace

@@ -77,6 +77,7 @@ ConditionParams make_condition(const ConditionChoices& ch, ModelParams& model) {
   c.block_games =
       exchanges && !ch.thresholds && v == haptics::GameVariant::kOriginal ? kGamesPerBlock + 1 : 0;
   c.practice_first = ch.practice && v == haptics::GameVariant::kModified;
+  c.calibrates = !ch.thresholds;
   haptics::CueParams cp;
   cp.seed = ch.seed ^ 0x637565ull;  // "cue": the tremor has its own stream
   try {

@@ -34,6 +34,10 @@ struct ConditionParams {
   int block_games = 0;
   // a practice game under NG comes first (modified, L533)
   bool practice_first = false;
+  // the end of a calibration or practice game sets the thresholds; false
+  // under --thresholds, which fixes them for the whole run (a practice game
+  // is still played, for familiarisation, but teaches nothing)
+  bool calibrates = true;
   // the no-guidance stiffness of calibration and practice games
   haptics::Stiffness no_guidance;
 };

@@ -39,34 +39,19 @@ bool calibrating(const ServoParams& p, const ServoState& s) {
 }
 
 // the statistics of the calibration (or practice) game set the next block's
-// thresholds (L312-318) or seed the adaptive ones (docs/conditions.md)
-void finish_calibration(ServoState& s, TickOutput& out, double t_s) {
-  haptics::RoleParams& rp = s.role_model.params;
-  const haptics::ForceCalibration& c = s.calibration;
-  if (rp.thresholds == haptics::ThresholdMode::kAdaptive) {
-    rp.seed_mean_N = c.norm.mean_N;
-    rp.seed_sigma_N = haptics::moments_sigma_N(c.norm);
-  } else {
-    const haptics::RunningMoments* axes[2] = {&c.abs_x, &c.abs_z};
-    for (int i = 0; i < 2; ++i) {
-      const haptics::RunningMoments& m = rp.layout == haptics::FsmLayout::kNorm ? c.norm : *axes[i];
-      rp.tau_low_N[i] = std::max(0.0, m.mean_N - haptics::moments_sigma_N(m));
-      rp.tau_high_N[i] = m.mean_N + haptics::moments_sigma_N(m);
-    }
-  }
-  s.roles = haptics::initial_role_state(s.role_model);
+// thresholds (L312-318) or seed the adaptive ones (docs/conditions.md); the
+// rule is haptics::apply_calibration's, the thresholds live in the state
+void finish_calibration(const ServoParams& p, ServoState& s, TickOutput& out, double t_s) {
+  const haptics::CalibrationResult r =
+      haptics::apply_calibration(p.condition.roles, s.roles, s.calibration);
   s.calibration = haptics::ForceCalibration{};
   Event e;
   e.type = EventType::kCalibration;
   e.t_s = t_s;
   e.trial = s.rules.trial;
   e.count = ++s.calibrations;
-  e.tau_low_N = rp.thresholds == haptics::ThresholdMode::kAdaptive
-                    ? Eigen::Vector2d::Constant(rp.seed_mean_N - rp.seed_sigma_N)
-                    : rp.tau_low_N;
-  e.tau_high_N = rp.thresholds == haptics::ThresholdMode::kAdaptive
-                     ? Eigen::Vector2d::Constant(rp.seed_mean_N + rp.seed_sigma_N)
-                     : rp.tau_high_N;
+  e.tau_low_N = r.tau_low_N;
+  e.tau_high_N = r.tau_high_N;
   emit(out, e);
 }
 
@@ -75,8 +60,9 @@ void copy_rule_events(const ServoParams& p, ServoState& s, const RulesOutput& ru
   for (int i = 0; i < rules.event_count; ++i) {
     const Event& e = rules.events[static_cast<std::size_t>(i)];
     emit(out, e);
-    if (e.type == EventType::kTrialEnd && is_calibration_game(p.condition, e.trial)) {
-      finish_calibration(s, out, t_s);
+    if (e.type == EventType::kTrialEnd && p.condition.calibrates &&
+        is_calibration_game(p.condition, e.trial)) {
+      finish_calibration(p, s, out, t_s);
     }
   }
 }
@@ -124,7 +110,7 @@ void step_roles(const ServoParams& p, ServoState& st, bool calib, const Eigen::V
     st.view.robot_level = 0.0;
     return;
   }
-  const haptics::RoleOutput ro = haptics::role_step(st.role_model, st.roles, {f_hip});
+  const haptics::RoleOutput ro = haptics::role_step(p.condition.roles, st.roles, {f_hip});
   if (p.condition.roles.params.policy == haptics::PolicyKind::kFsm) st.stiffness = ro.stiffness;
   r.state = {static_cast<std::uint8_t>(ro.state[0]), static_cast<std::uint8_t>(ro.state[1])};
   r.tau_low_N = ro.tau_low_N;
@@ -145,7 +131,6 @@ void step_roles(const ServoParams& p, ServoState& st, bool calib, const Eigen::V
 ServoState::ServoState(const ServoParams& params)
     : board(params.model.board),
       negotiation(haptics::initial_negotiation_state(params.model.board.ball_start_u)),
-      role_model(params.condition.roles),
       roles(haptics::initial_role_state(params.condition.roles)),
       cues(haptics::initial_cue_state(params.condition.cues)) {
   init_game_view(params, view);

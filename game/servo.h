@@ -89,8 +89,8 @@ struct ServoState {
   haptics::NegotiationState negotiation;
   haptics::ControllerPathState path;
   RulesState rules;
-  // the thresholds change per block (calibration), so the state holds its copy
-  haptics::RoleModel role_model;
+  // the role policy's state, with the thresholds in force (a calibration
+  // sets them; the compiled params.condition.roles stay const)
   haptics::RolePolicyState roles;
   haptics::CueState cues;
   // the stiffness the role policy chose for this tick

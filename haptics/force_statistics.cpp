@@ -18,14 +18,6 @@ double moments_sigma_N(const RunningMoments& m) noexcept {
   return std::sqrt(m.m2_N2 / static_cast<double>(m.count));
 }
 
-ForceThresholds thresholds_from_moments(const RunningMoments& m, const char* what) {
-  if (m.count == 0) {
-    throw std::invalid_argument(std::string(what) + ": no force samples were recorded");
-  }
-  const double sigma = moments_sigma_N(m);
-  return {m.mean_N - sigma, m.mean_N + sigma};
-}
-
 void calibration_add(ForceCalibration& c, const Eigen::Vector2d& f_hip_N) noexcept {
   if (!f_hip_N.allFinite()) {
     ++c.bad_samples;

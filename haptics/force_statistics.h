@@ -32,8 +32,6 @@ struct RunningMoments {
 
 void moments_add(RunningMoments& m, double value_N) noexcept;
 double moments_sigma_N(const RunningMoments& m) noexcept;
-// mu - sigma, mu + sigma; throws std::invalid_argument naming `what` if empty
-ForceThresholds thresholds_from_moments(const RunningMoments& m, const char* what);
 
 // a calibration game: per-axis magnitudes for experiment I's per-axis FSMs and
 // the 2-D norm for experiment II's single FSM; non-finite samples are counted

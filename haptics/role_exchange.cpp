@@ -109,9 +109,9 @@ void window_push(ForceWindow& w, int length, bool below, bool above) {
   if (++w.head == length) w.head = 0;
 }
 
-ForceThresholds channel_thresholds(const RoleModel& m, const RoleChannel& c, int ch) {
+ForceThresholds channel_thresholds(const RoleModel& m, const RoleChannel& c) {
   if (m.params.thresholds == ThresholdMode::kAdaptive) return forgetting_thresholds(c.moments);
-  return {m.params.tau_low_N[ch], m.params.tau_high_N[ch]};
+  return c.fixed;
 }
 
 RoleEvent enter(RoleChannel& c, RoleState to, RoleInitiator who) {
@@ -165,8 +165,8 @@ bool adapts(const RoleModel& m, RoleState before) {
 }
 
 // the sample is compared with the thresholds in force before it is learned
-RoleEvent channel_step(const RoleModel& m, RoleChannel& c, int ch, double f_N, bool finite) {
-  const ForceThresholds th = channel_thresholds(m, c, ch);
+RoleEvent channel_step(const RoleModel& m, RoleChannel& c, double f_N, bool finite) {
+  const ForceThresholds th = channel_thresholds(m, c);
   const RoleState before = c.state;
   const RoleEvent ev = advance(m, c, f_N, finite, th);
   if (finite && adapts(m, before)) forgetting_add(c.moments, m.adapt_alpha, f_N);
@@ -186,7 +186,7 @@ void fill_fsm_outputs(const RoleModel& m, const RolePolicyState& s, RoleOutput& 
   const double window = m.window_ticks;
   for (int a = 0; a < 2; ++a) {
     const RoleChannel& c = s.channel[channel_of_axis(m, a)];
-    const ForceThresholds th = channel_thresholds(m, c, channel_of_axis(m, a));
+    const ForceThresholds th = channel_thresholds(m, c);
     out.state[a] = c.state;
     out.tau_low_N[a] = th.low_N;
     out.tau_high_N[a] = th.high_N;
@@ -250,24 +250,34 @@ void fix_thresholds(RoleParams& p, double low_N, double high_N) noexcept {
   p.tau_high_N.setConstant(high_N);
 }
 
-void apply_calibration(RoleParams& p, const ForceCalibration& c) {
-  if (p.thresholds == ThresholdMode::kAdaptive) {
-    if (c.norm.count == 0) {
-      throw std::invalid_argument("calibration |F|: no force samples were recorded");
+CalibrationResult apply_calibration(const RoleModel& m, RolePolicyState& s,
+                                    const ForceCalibration& c) noexcept {
+  RolePolicyState next = initial_role_state(m);
+  const bool adaptive = m.params.thresholds == ThresholdMode::kAdaptive;
+  // what the channels compare (docs/roles.md, "What is compared")
+  const bool per_axis = !adaptive && m.params.layout == FsmLayout::kPerAxis;
+  const RunningMoments* compared[2] = {per_axis ? &c.abs_x : &c.norm,
+                                       per_axis ? &c.abs_z : &c.norm};
+  CalibrationResult r;
+  r.applied = compared[0]->count > 0 && compared[1]->count > 0;
+  for (int ch = 0; ch < 2; ++ch) {
+    RoleChannel& n = next.channel[static_cast<std::size_t>(ch)];
+    const RoleChannel& old = s.channel[static_cast<std::size_t>(ch)];
+    const RunningMoments& mo = *compared[ch];
+    const double sigma = moments_sigma_N(mo);
+    const ForceThresholds th{mo.mean_N - sigma, mo.mean_N + sigma};
+    if (adaptive) {
+      n.moments = r.applied ? forgetting_seed(mo.mean_N, sigma) : old.moments;
+    } else {
+      n.fixed = r.applied ? th : old.fixed;
     }
-    p.seed_mean_N = c.norm.mean_N;
-    p.seed_sigma_N = moments_sigma_N(c.norm);
-    return;
+    const ForceThresholds in_force =
+        adaptive ? (r.applied ? th : forgetting_thresholds(old.moments)) : n.fixed;
+    r.tau_low_N[ch] = in_force.low_N;
+    r.tau_high_N[ch] = in_force.high_N;
   }
-  if (p.layout == FsmLayout::kNorm) {
-    const ForceThresholds th = thresholds_from_moments(c.norm, "calibration |F|");
-    fix_thresholds(p, th.low_N, th.high_N);
-    return;
-  }
-  const ForceThresholds x = thresholds_from_moments(c.abs_x, "calibration |F_x|");
-  const ForceThresholds z = thresholds_from_moments(c.abs_z, "calibration |F_z|");
-  p.tau_low_N = {x.low_N, z.low_N};
-  p.tau_high_N = {x.high_N, z.high_N};
+  s = next;
+  return r;
 }
 
 RoleModel compile_role_model(const RoleParams& p) {
@@ -287,7 +297,10 @@ RoleModel compile_role_model(const RoleParams& p) {
 
 RolePolicyState initial_role_state(const RoleModel& m) noexcept {
   RolePolicyState s;
-  for (RoleChannel& c : s.channel) {
+  for (std::size_t ch = 0; ch < s.channel.size(); ++ch) {
+    RoleChannel& c = s.channel[ch];
+    c.fixed = {m.params.tau_low_N[static_cast<Eigen::Index>(ch)],
+               m.params.tau_high_N[static_cast<Eigen::Index>(ch)]};
     c.moments = forgetting_seed(m.params.seed_mean_N, m.params.seed_sigma_N);
   }
   return s;
@@ -323,7 +336,7 @@ RoleOutput role_step(const RoleModel& m, RolePolicyState& s, const RoleInput& in
     fill_constant_outputs(m, out);
   } else {
     for (int ch = 0; ch < m.channels; ++ch) {
-      out.event[ch] = channel_step(m, s.channel[ch], ch, force[ch], finite);
+      out.event[ch] = channel_step(m, s.channel[ch], force[ch], finite);
     }
     fill_fsm_outputs(m, s, out);
   }

@@ -139,6 +139,9 @@ struct RoleChannel {
   RoleState state = RoleState::kS1;
   int ticks_in_state = 0;
   ForceWindow window;
+  // kFixed: the thresholds in force (the params' until a calibration sets them)
+  ForceThresholds fixed;
+  // kAdaptive: the estimator (seeded from the params or a calibration)
   ForgettingMoments moments;
 };
 
@@ -193,9 +196,23 @@ RoleParams role_params(GameVariant variant, GuidanceCondition condition);
 // --thresholds LOW,HIGH: fix both thresholds on every axis for the whole run
 void fix_thresholds(RoleParams& p, double low_N, double high_N) noexcept;
 
-// thresholds from a calibration game: per axis (kPerAxis) or on the norm;
-// under kAdaptive the norm statistics seed the estimator instead
-void apply_calibration(RoleParams& p, const ForceCalibration& c);
+// what a calibration set: the thresholds in force after it, per axis
+struct CalibrationResult {
+  // false: no finite sample was recorded, the thresholds in force stay
+  bool applied = false;
+  Eigen::Vector2d tau_low_N{0.0, 0.0};
+  Eigen::Vector2d tau_high_N{0.0, 0.0};
+};
+
+// the one calibration rule (thesis L316-318, L440-446; docs/roles.md): after
+// a calibration or practice game, tau_L = mu - sigma and tau_U = mu + sigma
+// of the game's compared magnitudes, unclamped: per axis (kPerAxis) or on the
+// norm under kFixed; under kAdaptive the norm's mu and sigma seed the
+// estimator. The state restarts in S1 with fresh windows; the params are not
+// touched. Without samples the thresholds in force are kept. No allocation,
+// no exception: it runs inside the servo step.
+CalibrationResult apply_calibration(const RoleModel& m, RolePolicyState& s,
+                                    const ForceCalibration& c) noexcept;
 
 // validates and precomputes; throws std::invalid_argument naming the field
 RoleModel compile_role_model(const RoleParams& p);

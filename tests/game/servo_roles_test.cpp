@@ -93,5 +93,53 @@ TEST(ServoRoles, ConditionsSetTheThesisStiffnesses) {
   EXPECT_TRUE(is_calibration_game(r.params.condition, 7));
 }
 
+// plays a modified RE run with a practice game until the practice game is
+// over and 2 s after; the calibration events and the last tick
+struct PracticeRun {
+  std::vector<Event> calibrations;
+  Sample last;
+};
+
+PracticeRun play_practice(std::optional<std::pair<double, double>> th) {
+  RunChoices c;
+  c.game = GameVersion::kModified;
+  c.condition = "RE";
+  c.thresholds = th;
+  c.practice = true;
+  c.trials = 1;
+  c.stylus = "simulated";
+  const RunSetup setup = make_run_setup(c);
+  const auto stylus = make_stylus(c, setup.params);
+  ServoState state(setup.params);
+  PracticeRun r;
+  std::int64_t after = -1;
+  for (std::int64_t i = 0; i < 600000 && after != 0; ++i) {
+    const TickOutput out = servo_step(setup.params, state, *stylus);
+    for (int e = 0; e < out.event_count; ++e) {
+      const Event& ev = out.events[static_cast<std::size_t>(e)];
+      if (ev.type == EventType::kCalibration) r.calibrations.push_back(ev);
+      if (ev.type == EventType::kTrialEnd && ev.trial == 1) after = 2000;
+    }
+    r.last = out.sample;
+    if (after > 0) --after;
+  }
+  EXPECT_EQ(after, 0) << "the practice game did not end";
+  return r;
+}
+
+TEST(ServoRoles, FixedThresholdsOutlastThePracticeGame) {
+  // --thresholds skips calibration (docs/conditions.md): the practice game
+  // is played but sets nothing
+  const PracticeRun fixed = play_practice(std::pair{0.3, 1.0});
+  EXPECT_TRUE(fixed.calibrations.empty());
+  EXPECT_FALSE(fixed.last.roles.calibrating);
+  EXPECT_EQ(fixed.last.roles.tau_low_N, Eigen::Vector2d(0.3, 0.3));
+  EXPECT_EQ(fixed.last.roles.tau_high_N, Eigen::Vector2d(1.0, 1.0));
+  // without --thresholds the practice game seeds the adaptive thresholds
+  const PracticeRun seeded = play_practice({});
+  ASSERT_EQ(seeded.calibrations.size(), 1u);
+  EXPECT_NE(seeded.calibrations[0].tau_high_N.x(), haptics::kSeedMean_N + haptics::kSeedSigma_N);
+}
+
 }  // namespace
 }  // namespace hb::game

@@ -19,19 +19,6 @@ TEST(ForceStatistics, RunningMomentsOfAKnownSequence) {
   EXPECT_DOUBLE_EQ(m.mean_N, 3.0);
   // population deviation: sqrt((4 + 1 + 0 + 1 + 4) / 5)
   EXPECT_DOUBLE_EQ(moments_sigma_N(m), std::sqrt(2.0));
-  const ForceThresholds th = thresholds_from_moments(m, "test");
-  EXPECT_DOUBLE_EQ(th.low_N, 3.0 - std::sqrt(2.0));
-  EXPECT_DOUBLE_EQ(th.high_N, 3.0 + std::sqrt(2.0));
-}
-
-TEST(ForceStatistics, EmptyCalibrationIsRejectedByName) {
-  const RunningMoments empty;
-  try {
-    thresholds_from_moments(empty, "calibration |F_x|");
-    FAIL() << "no exception";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("calibration |F_x|"), std::string::npos) << e.what();
-  }
 }
 
 TEST(ForceStatistics, CalibrationUsesMagnitudesPerAxisAndTheNorm) {
@@ -53,23 +40,66 @@ TEST(ForceStatistics, CalibrationUsesMagnitudesPerAxisAndTheNorm) {
 TEST(ForceStatistics, CalibrationFixesPerAxisThresholdsOfExperimentOne) {
   ForceCalibration c;
   for (double v : {1.0, 2.0, 3.0, 4.0, 5.0}) calibration_add(c, {v, 0.5 * v});
-  RoleParams p = role_params(GameVariant::kOriginal, GuidanceCondition::kRoleExchange);
-  apply_calibration(p, c);
-  EXPECT_EQ(p.thresholds, ThresholdMode::kFixed);
-  EXPECT_DOUBLE_EQ(p.tau_low_N.x(), 3.0 - std::sqrt(2.0));
-  EXPECT_DOUBLE_EQ(p.tau_high_N.x(), 3.0 + std::sqrt(2.0));
-  EXPECT_DOUBLE_EQ(p.tau_low_N.y(), 1.5 - 0.5 * std::sqrt(2.0));
-  EXPECT_DOUBLE_EQ(p.tau_high_N.y(), 1.5 + 0.5 * std::sqrt(2.0));
+  const RoleModel m =
+      compile_role_model(role_params(GameVariant::kOriginal, GuidanceCondition::kRoleExchange));
+  RolePolicyState s = initial_role_state(m);
+  s.channel[0].state = RoleState::kS3;
+  const CalibrationResult r = apply_calibration(m, s, c);
+  EXPECT_TRUE(r.applied);
+  // the thresholds live in the state, the block restarts in S1
+  EXPECT_EQ(s.channel[0].state, RoleState::kS1);
+  EXPECT_DOUBLE_EQ(s.channel[0].fixed.low_N, 3.0 - std::sqrt(2.0));
+  EXPECT_DOUBLE_EQ(s.channel[0].fixed.high_N, 3.0 + std::sqrt(2.0));
+  EXPECT_DOUBLE_EQ(s.channel[1].fixed.low_N, 1.5 - 0.5 * std::sqrt(2.0));
+  EXPECT_DOUBLE_EQ(s.channel[1].fixed.high_N, 1.5 + 0.5 * std::sqrt(2.0));
+  EXPECT_DOUBLE_EQ(r.tau_low_N.y(), 1.5 - 0.5 * std::sqrt(2.0));
+  // and the compiled params are untouched
+  EXPECT_DOUBLE_EQ(m.params.tau_low_N.x(), 0.5);
+}
+
+TEST(ForceStatistics, CalibrationKeepsTheThesisFormulaUnclamped) {
+  // sigma > mu: tau_L = mu - sigma < 0 (L316), not clamped to 0 (docs/roles.md)
+  ForceCalibration c;
+  for (double v : {0.0, 0.0, 0.0, 9.0}) calibration_add(c, {v, v});
+  const RoleModel m =
+      compile_role_model(role_params(GameVariant::kOriginal, GuidanceCondition::kRoleExchange));
+  RolePolicyState s = initial_role_state(m);
+  const CalibrationResult r = apply_calibration(m, s, c);
+  EXPECT_DOUBLE_EQ(r.tau_low_N.x(), 2.25 - std::sqrt(15.1875));
+  EXPECT_LT(s.channel[0].fixed.low_N, 0.0);
+}
+
+TEST(ForceStatistics, CalibrationWithoutSamplesKeepsTheThresholdsInForce) {
+  ForceCalibration first;
+  for (double v : {1.0, 2.0, 3.0}) calibration_add(first, {v, v});
+  ForceCalibration empty;
+  calibration_add(empty, {std::numeric_limits<double>::quiet_NaN(), 0.0});
+  for (GuidanceCondition g : {GuidanceCondition::kRoleExchange}) {
+    for (GameVariant v : {GameVariant::kOriginal, GameVariant::kModified}) {
+      const RoleModel m = compile_role_model(role_params(v, g));
+      RolePolicyState s = initial_role_state(m);
+      const CalibrationResult a = apply_calibration(m, s, first);
+      const CalibrationResult b = apply_calibration(m, s, empty);
+      EXPECT_TRUE(a.applied);
+      EXPECT_FALSE(b.applied);
+      EXPECT_EQ(a.tau_low_N, b.tau_low_N);
+      EXPECT_EQ(a.tau_high_N, b.tau_high_N);
+    }
+  }
 }
 
 TEST(ForceStatistics, PracticeGameSeedsTheAdaptiveEstimator) {
   ForceCalibration c;
   for (double v : {1.0, 2.0, 3.0, 4.0, 5.0}) calibration_add(c, {0.0, v});
-  RoleParams p = role_params(GameVariant::kModified, GuidanceCondition::kVisuoHapticCues);
-  apply_calibration(p, c);
-  EXPECT_EQ(p.thresholds, ThresholdMode::kAdaptive);
-  EXPECT_DOUBLE_EQ(p.seed_mean_N, 3.0);
-  EXPECT_DOUBLE_EQ(p.seed_sigma_N, std::sqrt(2.0));
+  const RoleModel m =
+      compile_role_model(role_params(GameVariant::kModified, GuidanceCondition::kVisuoHapticCues));
+  RolePolicyState s = initial_role_state(m);
+  const CalibrationResult r = apply_calibration(m, s, c);
+  EXPECT_EQ(m.params.thresholds, ThresholdMode::kAdaptive);
+  EXPECT_DOUBLE_EQ(s.channel[0].moments.mean_N, 3.0);
+  EXPECT_DOUBLE_EQ(s.channel[0].moments.variance_N2, 2.0);
+  EXPECT_DOUBLE_EQ(r.tau_low_N.x(), 3.0 - std::sqrt(2.0));
+  EXPECT_DOUBLE_EQ(r.tau_high_N.x(), 3.0 + std::sqrt(2.0));
 }
 
 TEST(ForceStatistics, ForgettingAlphaFromTheTimeConstant) {

@@ -54,10 +54,6 @@ haptics::GameVariant variant_of(GameVersion v) noexcept {
                                      : haptics::GameVariant::kModified;
 }
 
-// the Premium 1.5's peak force (docs/devices.md): a higher threshold could
-// never be crossed, and --thresholds would silently switch exchanges off
-constexpr double kMaxFixedThreshold_N = 8.5;
-
 ConditionParams make_condition(const ConditionChoices& ch, ModelParams& model) {
   const haptics::GameVariant v = variant_of(model.version);
   ConditionParams c;
@@ -68,8 +64,10 @@ ConditionParams make_condition(const ConditionChoices& ch, ModelParams& model) {
   if (!exchanges) model.stiffness = stiffness_of(rp.human_end);
   if (ch.thresholds) {
     if (!exchanges) throw InputError("", 0, "--thresholds", "only RE and VHC exchange roles");
-    if (ch.thresholds->first > ch.thresholds->second || ch.thresholds->first < 0.0 ||
-        ch.thresholds->second > kMaxFixedThreshold_N) {
+    // the one check of the range (ranges::kFixedThreshold_N) and the order
+    const auto [low, high] = *ch.thresholds;
+    if (low > high || !within(low, ranges::kFixedThreshold_N) ||
+        !within(high, ranges::kFixedThreshold_N)) {
       throw InputError("", 0, "--thresholds", "expected 0 <= LOW <= HIGH <= 8.5 N");
     }
     haptics::fix_thresholds(rp, ch.thresholds->first, ch.thresholds->second);

@@ -89,6 +89,10 @@ inline constexpr Range kMetresPerUnit{1e-5, 1.0};
 inline constexpr Range kReachRadius_u{0.01, 1000.0};
 inline constexpr Range kCylinderRadius_u{0.05, 100.0};
 inline constexpr Range kDistance_u{0.0, 1000.0};
+// --thresholds and a scenario's thresholds, checked once in make_condition:
+// the Premium 1.5's peak force (docs/devices.md) bounds them; a higher one
+// could never be crossed and would silently switch exchanges off
+inline constexpr Range kFixedThreshold_N{0.0, 8.5};
 }  // namespace ranges
 
 }  // namespace hb::game

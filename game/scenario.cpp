@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -272,7 +273,10 @@ Scenario load_scenario(const std::string& path) {
     choices.trials = static_cast<int>(in.integer(root["trials"], "trials", 1, kMaxTrials));
   if (root.contains("condition")) choices.condition = in.string(root["condition"], "condition");
   if (root.contains("thresholds")) {
-    const Eigen::Vector2d t = in.vec2(root["thresholds"], "thresholds", Range{0.0, 1000.0});
+    // any two numbers here: their range and order are checked once, by
+    // make_condition (as for --thresholds), and named at this line
+    constexpr double kBig = std::numeric_limits<double>::max();
+    const Eigen::Vector2d t = in.vec2(root["thresholds"], "thresholds", Range{-kBig, kBig});
     choices.thresholds = std::pair{t.x(), t.y()};
   }
   if (root.contains("practice")) choices.practice = in.boolean(root["practice"], "practice");

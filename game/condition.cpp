@@ -54,14 +54,42 @@ haptics::GameVariant variant_of(GameVersion v) noexcept {
                                      : haptics::GameVariant::kModified;
 }
 
-ConditionParams make_condition(const ConditionChoices& ch, ModelParams& model) {
+void check_stiffness_override(const ModelParams& model, GuidanceCondition condition,
+                              const std::string& source, const std::string& prefix) {
+  const std::pair<const char*, const std::optional<Eigen::Vector2d>*> keys[] = {
+      {"stiffness.k_hn_N_per_u", &model.stiffness.k_hn_N_per_u},
+      {"stiffness.k_cn_N_per_u", &model.stiffness.k_cn_N_per_u}};
+  const bool exchanges = condition == GuidanceCondition::kRoleExchange ||
+                         condition == GuidanceCondition::kVisuoHapticCues;
+  for (const auto& [key, value] : keys) {
+    if (!*value) continue;
+    if (exchanges) {
+      throw InputError(source, 0, prefix + key,
+                       "applies under NG and EC only: RE and VHC take K_HN and K_CN from their "
+                       "role tables (docs/roles.md)");
+    }
+    if ((**value).x() != (**value).y()) {
+      throw InputError(source, 0, prefix + key,
+                       "one value for both axes: a condition's stiffness is the same on x and z");
+    }
+  }
+}
+
+ConditionParams make_condition(const ConditionChoices& ch, const ModelParams& model) {
   const haptics::GameVariant v = variant_of(model.version);
   ConditionParams c;
   c.condition = ch.condition;
   haptics::RoleParams rp = role_params_for(v, ch.condition);
   c.no_guidance = stiffness_of(haptics::role_params(v, GuidanceCondition::kNoGuidance).human_end);
   const bool exchanges = rp.policy == haptics::PolicyKind::kFsm;
-  if (!exchanges) model.stiffness = stiffness_of(rp.human_end);
+  check_stiffness_override(model, ch.condition, "");
+  // NG and EC hold one stiffness: both ends of the constant policy
+  if (const auto& k = model.stiffness.k_hn_N_per_u) {
+    rp.human_end.k_hn_N_per_u = rp.robot_end.k_hn_N_per_u = k->x();
+  }
+  if (const auto& k = model.stiffness.k_cn_N_per_u) {
+    rp.human_end.k_cn_N_per_u = rp.robot_end.k_cn_N_per_u = k->x();
+  }
   if (ch.thresholds) {
     if (!exchanges) throw InputError("", 0, "--thresholds", "only RE and VHC exchange roles");
     // the one check of the range (ranges::kFixedThreshold_N) and the order

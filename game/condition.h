@@ -46,10 +46,18 @@ haptics::GuidanceCondition parse_condition(const std::string& name);
 const char* to_string(haptics::GuidanceCondition c) noexcept;
 haptics::GameVariant variant_of(GameVersion v) noexcept;
 
-// the condition's policy, cues and schedule; for NG and EC also sets the
-// model's constant stiffness (which a config may then override); throws
+// the condition's policy, cues and schedule, built after the config is
+// applied: the role model is the one home of K_HN and K_CN, and under NG and
+// EC a config's stiffness.* replaces its constant stiffness; throws
 // InputError on a bad combination
-ConditionParams make_condition(const ConditionChoices& choices, ModelParams& model);
+ConditionParams make_condition(const ConditionChoices& choices, const ModelParams& model);
+
+// a config's stiffness.* applies under NG and EC, one value for both axes;
+// under RE and VHC (whose role tables set the stiffness) or with x != z it is
+// refused: InputError naming `source` and the key (after `prefix`, "config."
+// in a scenario)
+void check_stiffness_override(const ModelParams& model, haptics::GuidanceCondition condition,
+                              const std::string& source, const std::string& prefix = "");
 
 // how many games a run of `trials` trials plays, calibration and practice included
 int games_for_trials(const ConditionParams& c, int trials) noexcept;

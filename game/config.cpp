@@ -61,6 +61,33 @@ Field vector2(const char* section, const char* key, Eigen::Vector2d& target, con
           }};
 }
 
+// an override that stays unset unless the config names it
+Field optional_vector2(const char* section, const char* key, std::optional<Eigen::Vector2d>& target,
+                       const Range& range) {
+  return {section, key,
+          [&target, range](const JsonInput& in, const json& j, const std::string& name) {
+            target = j.is_number() ? Eigen::Vector2d::Constant(in.number(j, name, range))
+                                   : in.vec2(j, name, range);
+          },
+          [&target, range]() {
+            for (int i = 0; target && i < 2; ++i) {
+              if (!within((*target)[i], range)) return out_of(range, (*target)[i]);
+            }
+            return std::string();
+          }};
+}
+
+Field optional_scalar(const char* section, const char* key, std::optional<double>& target,
+                      const Range& range) {
+  return {section, key,
+          [&target, range](const JsonInput& in, const json& j, const std::string& name) {
+            target = in.number(j, name, range);
+          },
+          [&target, range]() {
+            return !target || within(*target, range) ? std::string() : out_of(range, *target);
+          }};
+}
+
 Field integer(const char* section, const char* key, int& target, const Range& range) {
   const auto lo = static_cast<std::int64_t>(range.lo), hi = static_cast<std::int64_t>(range.hi);
   return {
@@ -136,13 +163,15 @@ std::vector<Field> fields_of(ModelParams& p) {
       scalar("negotiation", "d_on_Ns_per_u", p.negotiation.d_on_Ns_per_u, R::kDamper_Ns_per_u),
       scalar("negotiation", "kp_ct_per_s2", p.negotiation.kp_ct_per_s2, R::kControllerKp_per_s2),
       scalar("negotiation", "kd_ct_per_s", p.negotiation.kd_ct_per_s, R::kControllerKd_per_s),
-      vector2("stiffness", "k_hn_N_per_u", p.stiffness.k_hn_N_per_u, R::kStiffness_N_per_u),
-      vector2("stiffness", "k_cn_N_per_u", p.stiffness.k_cn_N_per_u, R::kStiffness_N_per_u),
+      optional_vector2("stiffness", "k_hn_N_per_u", p.stiffness.k_hn_N_per_u,
+                       R::kStiffness_N_per_u),
+      optional_vector2("stiffness", "k_cn_N_per_u", p.stiffness.k_cn_N_per_u,
+                       R::kStiffness_N_per_u),
       scalar("hand", "mass_kg", p.hand.mass_kg, R::kHandMass_kg),
       scalar("hand", "damping_Ns_per_m", p.hand.damping_Ns_per_m, R::kHandDamping_Ns_per_m),
       scalar("hand", "stiffness_N_per_m", p.hand.stiffness_N_per_m, R::kHandStiffness_N_per_m),
       scalar("hand", "m_per_u", p.hand.m_per_u, R::kMetresPerUnit),
-      scalar("controller", "reach_radius_u", p.path.reach_radius_u, R::kReachRadius_u),
+      optional_scalar("controller", "reach_radius_u", p.reach_radius_u, R::kReachRadius_u),
       boolean("controller", "loop", p.path.loop),
       points("controller", "path_u", p.path_points_u, R::kPosition_u),
       file_path("render", "board_mesh", p.picture.board_mesh),

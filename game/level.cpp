@@ -532,6 +532,16 @@ void apply_level(const Level& level, ModelParams& params) {
   params.board.gates.clear();
   for (const Pit& pit : level.pits)
     params.board.gates.push_back({pit.polygon_u, pit.entrance_edge});
+  finish_params(params);
+}
+
+void take_board(const physics::BoardParams& board, Level& level) {
+  level.width_u = board.width_u;
+  level.depth_u = board.depth_u;
+  level.ball_radius_u = board.ball_radius_u;
+  level.ball_mass_kg = board.ball_mass_kg;
+  level.ball_start_u = board.ball_start_u;
+  derive_pit_points(level);
 }
 
 }  // namespace hb::game

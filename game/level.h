@@ -67,8 +67,14 @@ std::string assets_dir();
 // the target order of trial `trial` (0-based): docs/levels.md "Target order"
 std::vector<int> trial_order(const Level& level, int trial, std::uint64_t seed);
 
-// the level's board, ball and cylinders into the model's parameters
+// the level's board, ball and cylinders into the model's parameters (and
+// what derives from them: finish_params)
 void apply_level(const Level& level, ModelParams& params);
+
+// the board and ball of a config-applied model back into the level, its
+// derived points (pit escapes) again: the rules, the route planner and the
+// picture are built from the level, so they see what the physics sees
+void take_board(const physics::BoardParams& board, Level& level);
 
 // the solid cylinders as obstacles for the route planner and the player's
 // view (a sensor cylinder is none), in order, at most kViewMaxObstacles;

@@ -28,11 +28,6 @@ void set_original(ModelParams& p) {
   p.negotiation.d_on_Ns_per_u = kBallMass_kg * per_tick_to_per_s(0.00155);
   p.negotiation.kp_ct_per_s2 = per_tick2_to_per_s2(9.0e-7);
   p.negotiation.kd_ct_per_s = per_tick_to_per_s(9.0e-4);
-  // thesis L300: EC of experiment I
-  p.stiffness.k_hn_N_per_u = {0.09, 0.09};
-  p.stiffness.k_cn_N_per_u = {0.09, 0.09};
-  // a reach radius of a ball radius: the path point is under the ball
-  p.path.reach_radius_u = 4.0;
 }
 
 void set_modified(ModelParams& p) {
@@ -45,10 +40,6 @@ void set_modified(ModelParams& p) {
   p.negotiation.d_on_Ns_per_u = kBallMass_kg * per_tick_to_per_s(0.0015);
   p.negotiation.kp_ct_per_s2 = per_tick2_to_per_s2(5.0e-6);
   p.negotiation.kd_ct_per_s = per_tick_to_per_s(3.5e-3);
-  // thesis L523: EC of experiment II
-  p.stiffness.k_hn_N_per_u = {0.25, 0.25};
-  p.stiffness.k_cn_N_per_u = {0.25, 0.25};
-  p.path.reach_radius_u = 1.5;
 }
 
 }  // namespace
@@ -78,7 +69,12 @@ ModelParams default_params(GameVersion version) {
   } else {
     set_modified(p);
   }
+  finish_params(p);
   return p;
+}
+
+void finish_params(ModelParams& p) {
+  p.path.reach_radius_u = p.reach_radius_u.value_or(2.0 * p.board.ball_radius_u);
 }
 
 }  // namespace hb::game

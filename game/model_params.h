@@ -2,6 +2,7 @@
 // Every parameter of a run, as plain data, const after loading. Defaults are
 // thesis Appendix A in the reading derived in docs/model.md.
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -30,15 +31,26 @@ struct PictureParams {
   std::string font;
 };
 
+// a config's K_HN and K_CN, unset unless the config names them
+struct StiffnessOverride {
+  std::optional<Eigen::Vector2d> k_hn_N_per_u;
+  std::optional<Eigen::Vector2d> k_cn_N_per_u;
+};
+
 struct ModelParams {
   GameVersion version = GameVersion::kModified;
   physics::BoardParams board;
   physics::TiltParams tilt;
   haptics::NegotiationParams negotiation;
-  // the condition's stiffnesses (equal control until roles are implemented)
-  haptics::Stiffness stiffness;
+  // a config's stiffness.* (docs/config.md): not a home of K_HN and K_CN,
+  // whose one home is the condition's role model (ConditionParams::roles);
+  // make_condition puts these into the NG or EC model, RE and VHC refuse them
+  StiffnessOverride stiffness;
   haptics::HandParams hand;
+  // path.reach_radius_u is derived by finish_params: the config's
+  // controller.reach_radius_u, else two ball radii
   haptics::ControllerPathParams path;
+  std::optional<double> reach_radius_u;
   // the controller's path (the game replaces it with targets and via points)
   std::vector<Eigen::Vector2d> path_points_u;
   PictureParams picture;
@@ -46,6 +58,11 @@ struct ModelParams {
 
 // Tables A.1-A.3 for the version, under equal control (EC).
 ModelParams default_params(GameVersion version);
+
+// the values derived from others, once the level and the config are
+// applied: the reach radius is the config's, else two of the ball's radii
+// (the ball need not stop on a path point to move on)
+void finish_params(ModelParams& params);
 
 // the values a parameter may take: [lo, hi], or (lo, hi] when lo_open.
 // Every numeric config and level field has one (docs/config.md,

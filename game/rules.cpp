@@ -267,7 +267,8 @@ void derive_rules_constants(RulesParams& p) {
   p.count_ticks = std::max<std::int64_t>(1, std::llround(p.count_s / p.dt_s));
 }
 
-RulesParams make_rules_params(const Level& level, int trials, std::uint64_t seed) {
+RulesParams make_rules_params(const Level& level, const ModelParams& model, int trials,
+                              std::uint64_t seed) {
   if (static_cast<int>(level.cylinders.size()) > kMaxTargets) {
     throw std::invalid_argument("cylinders: at most " + std::to_string(kMaxTargets) + " targets");
   }
@@ -277,10 +278,10 @@ RulesParams make_rules_params(const Level& level, int trials, std::uint64_t seed
   p.targets = level.cylinders;
   p.pits = level.pits;
   p.via_points = level.via_points;
-  // two ball radii: the ball need not stop on a via point to move on
-  p.reach_radius_u = 2.0 * level.ball_radius_u;
-  p.board_half_u = {level.width_u / 2.0, level.depth_u / 2.0};
-  p.ball_radius_u = level.ball_radius_u;
+  // the model's (config-applied) board and reach, the controller's one owner
+  p.reach_radius_u = model.path.reach_radius_u;
+  p.board_half_u = {model.board.width_u / 2.0, model.board.depth_u / 2.0};
+  p.ball_radius_u = model.board.ball_radius_u;
   p.trials = trials;
   const int n_orders = trials > 0 ? trials : kUnlimitedOrders;
   for (int t = 0; t < n_orders; ++t) p.orders.push_back(trial_order(level, t, seed));

@@ -78,7 +78,8 @@ struct RulesParams {
   // the ball leaves the target only this far beyond its rim (no chatter)
   double leave_margin_u = 0.25;
   // the controller's path advances within this distance of a via point
-  double reach_radius_u = 1.5;
+  // (ModelParams::path.reach_radius_u, controller.reach_radius_u)
+  double reach_radius_u = 3.0;
   // the original game's controller routes round the cylinders on this board
   Eigen::Vector2d board_half_u{20.0, 20.0};
   double ball_radius_u = 4.0;
@@ -117,9 +118,11 @@ struct RulesOutput {
   int event_count = 0;
 };
 
-// derives the per-tick constants and the trial orders; throws
+// derives the per-tick constants and the trial orders; the board, the ball
+// and the reach radius come from `model` after the config is applied; throws
 // std::invalid_argument naming the field on bad values
-RulesParams make_rules_params(const Level& level, int trials, std::uint64_t seed);
+RulesParams make_rules_params(const Level& level, const ModelParams& model, int trials,
+                              std::uint64_t seed);
 
 // the per-tick constants (count_ticks); call again after changing params;
 // throws std::invalid_argument naming the field

@@ -16,7 +16,7 @@ GameVersion parse_game(const std::string& name) {
   throw InputError("", 0, "--game", "expected original or modified, got " + quote(name));
 }
 
-RunSetup make_run_setup(const RunChoices& c) {
+RunSetup make_run_setup(const RunChoices& c, const ConfigOverrides& more) {
   RunSetup setup;
   const std::string level_path = c.level_path.empty()
                                      ? default_level_path(c.game.value_or(GameVersion::kModified))
@@ -31,13 +31,21 @@ RunSetup make_run_setup(const RunChoices& c) {
   m = default_params(setup.level.version);
   apply_level(setup.level, m);
   const ConditionChoices cc{parse_condition(c.condition), c.thresholds, c.practice, c.seed};
-  // the condition sets the NG/EC stiffness; a config may still override it
-  setup.params.condition = make_condition(cc, m);
-  if (!c.config_path.empty()) apply_config_file(c.config_path, m);
+  if (!c.config_path.empty()) {
+    apply_config_file(c.config_path, m);
+    check_stiffness_override(m, cc.condition, c.config_path);
+  }
+  if (more) more(m);
   validate_params(m, c.config_path.empty() ? level_path : c.config_path);
+  finish_params(m);
+  // the condition's role model, the one home of K_HN and K_CN, is built
+  // after the config (whose stiffness.* it takes under NG and EC)
+  setup.params.condition = make_condition(cc, m);
+  // the config's board and ball reach the rules, the planner and the picture
+  take_board(m.board, setup.level);
   try {
     const int games = games_for_trials(setup.params.condition, c.trials);
-    setup.params.rules = make_rules_params(setup.level, games, c.seed);
+    setup.params.rules = make_rules_params(setup.level, m, games, c.seed);
   } catch (const std::invalid_argument& e) {
     throw InputError(level_path, 0, "", e.what());
   }

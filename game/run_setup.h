@@ -4,6 +4,7 @@
 // Shared by `hapticboard run` and the scenario runner.
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -32,8 +33,15 @@ struct RunSetup {
   ServoParams params;
 };
 
-// throws InputError on any bad choice or file
-RunSetup make_run_setup(const RunChoices& choices);
+// more overrides after the config file (a scenario's "config"); it may throw
+// InputError naming its own file
+using ConfigOverrides = std::function<void(ModelParams&)>;
+
+// throws InputError on any bad choice or file. The level, the version's
+// defaults, the condition, the config file and `more` are applied in that
+// order, and only then are the rules, the level's board and the route built
+// from the result, so every key reaches every use
+RunSetup make_run_setup(const RunChoices& choices, const ConfigOverrides& more = {});
 
 // the stylus named by `choices.stylus` (scripted:PATH or simulated); throws InputError
 std::unique_ptr<haptics::Stylus> make_stylus(const RunChoices& choices, const ServoParams& params);

@@ -285,16 +285,20 @@ Scenario load_scenario(const std::string& path) {
   if (!root.contains("duration_s")) in.fail("duration_s", "missing", 1);
   const double duration_s =
       in.number(root["duration_s"], "duration_s", Range{0.0, kMaxDuration_s, true});
+  // the scenario's config is applied inside the setup, before the rules and
+  // the level's board are built from the model
+  const auto scenario_config = [&](ModelParams& m) {
+    if (!root.contains("config")) return;
+    apply_config_json(in, root["config"], "config", m);
+    check_stiffness_override(m, parse_condition(choices.condition), path, "config.");
+    validate_params(m, path);
+  };
   try {
-    sc.setup = make_run_setup(choices);
+    sc.setup = make_run_setup(choices, scenario_config);
   } catch (const InputError& e) {
     as_scenario_key(in, e);
   }
-  ModelParams& m = sc.setup.params.model;
-  if (root.contains("config")) {
-    apply_config_json(in, root["config"], "config", m);
-    validate_params(m, path);
-  }
+  const ModelParams& m = sc.setup.params.model;
   const double dt_s = m.negotiation.dt_s;
   sc.ticks = std::llround(duration_s / dt_s);
   if (sc.ticks < 1) {

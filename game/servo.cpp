@@ -67,9 +67,10 @@ void copy_rule_events(const ServoParams& p, ServoState& s, const RulesOutput& ru
   }
 }
 
+// the role model is the one home of the stiffness: a constant policy's
+// never changes, the FSM's follows role_step
 haptics::Stiffness tick_stiffness(const ServoParams& p, const ServoState& s, bool calib) {
   if (calib) return p.condition.no_guidance;
-  if (p.condition.roles.params.policy == haptics::PolicyKind::kConstant) return p.model.stiffness;
   return s.stiffness;
 }
 
@@ -134,9 +135,14 @@ ServoState::ServoState(const ServoParams& params)
       roles(haptics::initial_role_state(params.condition.roles)),
       cues(haptics::initial_cue_state(params.condition.cues)) {
   init_game_view(params, view);
-  const haptics::StiffnessPair& s1 = params.condition.roles.params.human_end;
-  stiffness = {Eigen::Vector2d::Constant(s1.k_hn_N_per_u),
-               Eigen::Vector2d::Constant(s1.k_cn_N_per_u)};
+  // a constant policy's state (NG: S1, EC: S3), or the FSM's start in S1
+  const haptics::RoleModel& rm = params.condition.roles;
+  const haptics::RoleState first = rm.params.policy == haptics::PolicyKind::kConstant
+                                       ? rm.params.constant_state
+                                       : haptics::RoleState::kS1;
+  const haptics::StiffnessPair k = haptics::state_stiffness(rm, first, 0);
+  stiffness = {Eigen::Vector2d::Constant(k.k_hn_N_per_u),
+               Eigen::Vector2d::Constant(k.k_cn_N_per_u)};
 }
 
 TickOutput servo_step(const ServoParams& params, ServoState& state,

@@ -27,6 +27,8 @@ TEST(Config, OverridesParametersByName) {
   EXPECT_EQ(p.negotiation.k_on_N_per_u, 0.7);
   EXPECT_EQ(p.stiffness.k_hn_N_per_u, Eigen::Vector2d(0.1, 0.2));
   EXPECT_EQ(p.stiffness.k_cn_N_per_u, Eigen::Vector2d(0.3, 0.3));
+  // the stiffness's home is the condition's role model: unset, no override
+  EXPECT_FALSE(default_params(GameVersion::kModified).stiffness.k_hn_N_per_u);
   ASSERT_EQ(p.path_points_u.size(), 2u);
   EXPECT_EQ(p.path_points_u[1], Eigen::Vector2d(3.0, 4.0));
   EXPECT_TRUE(p.path.loop);
@@ -109,7 +111,7 @@ TEST(Config, DefaultsAreAppendixAInTheDocumentedReading) {
   EXPECT_NEAR(m.negotiation.kd_ct_per_s, 3.5, 1e-12);
   EXPECT_NEAR(m.negotiation.k_on_N_per_u, 0.5, 1e-12);
   EXPECT_NEAR(m.negotiation.d_on_Ns_per_u, 0.6, 1e-12);
-  EXPECT_EQ(m.stiffness.k_hn_N_per_u, Eigen::Vector2d(0.25, 0.25));
+  EXPECT_EQ(m.path.reach_radius_u, 3.0);  // two ball radii
 }
 
 }  // namespace

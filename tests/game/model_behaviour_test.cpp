@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "game/batch_runner.h"
+#include "game/condition.h"
 #include "haptics/scripted_stylus.h"
 
 namespace hb::game {
@@ -13,6 +14,14 @@ namespace {
 
 haptics::ScriptedStylus relaxed_hand(const ModelParams& p, Eigen::Vector2d start_u = {0, 0}) {
   return {{haptics::ScriptMode::kForce, {{0.0, {0.0, 0.0}}}}, p.hand, p.negotiation.dt_s, start_u};
+}
+
+// the model under equal control of its version; the role model holds the
+// stiffness (a config's stiffness.* in `p` reaches it)
+ServoParams under_equal_control(const ModelParams& p) {
+  ConditionChoices ec;
+  ec.condition = haptics::GuidanceCondition::kEqualControl;
+  return {p, {}, make_condition(ec, p)};
 }
 
 // distance of p from the segment a-b
@@ -26,7 +35,9 @@ double distance_to_segment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
 TEST(ModelBehaviour, UnderEqualControlTheBallFollowsThePath) {
   ModelParams p = default_params(GameVersion::kModified);
   p.path_points_u = {{25, 0}, {25, -25}, {-25, -25}};
-  const ServoParams sp{p, {}, {}};
+  // one ball radius (the default is two): the corners are cut by less
+  p.path.reach_radius_u = p.board.ball_radius_u;
+  const ServoParams sp = under_equal_control(p);
   ServoState state(sp);
   auto hand = relaxed_hand(p);
   // the polyline the ball should follow: start, then the path points
@@ -49,7 +60,7 @@ TEST(ModelBehaviour, ForcesFeltStayWithinTheDeviceRangeInOrdinaryPlay) {
   for (const GameVersion v : {GameVersion::kOriginal, GameVersion::kModified}) {
     ModelParams p = default_params(v);
     p.path_points_u = {{15, 15}, {-15, 15}};
-    const ServoParams sp{p, {}, {}};
+    const ServoParams sp = under_equal_control(p);
     ServoState state(sp);
     // a hand that pushes toward the controller's goal and then against it
     haptics::ScriptedStylus hand({haptics::ScriptMode::kForce,
@@ -72,8 +83,8 @@ double crossing_time_s(GameVersion v) {
   ModelParams p = default_params(v);
   const double start = -p.board.width_u / 2.0 + p.board.ball_radius_u + 1.0;
   p.board.ball_start_u = {start, 0.0};
-  p.stiffness.k_cn_N_per_u = {0.0, 0.0};
-  const ServoParams sp{p, {}, {}};
+  p.stiffness.k_cn_N_per_u = Eigen::Vector2d(0.0, 0.0);
+  const ServoParams sp = under_equal_control(p);
   ServoState state(sp);
   haptics::ScriptedStylus hand({haptics::ScriptMode::kForce, {{0.0, {2.0, 0.0}}}}, p.hand,
                                p.negotiation.dt_s, p.board.ball_start_u);
@@ -93,7 +104,7 @@ TEST(ModelBehaviour, TheBallCrossesTheBoardInSeconds) {
 
 TEST(ModelBehaviour, RelaxedHandConvergesToNip) {
   ModelParams p = default_params(GameVersion::kModified);
-  const ServoParams sp{p, {}, {}};
+  const ServoParams sp = under_equal_control(p);
   ServoState state(sp);
   auto hand = relaxed_hand(p, {12.0, -6.0});
   Sample s;
@@ -104,7 +115,7 @@ TEST(ModelBehaviour, RelaxedHandConvergesToNip) {
 TEST(ModelBehaviour, TiltExplainsTheBallsAccelerationInTheOpen) {
   ModelParams p = default_params(GameVersion::kModified);
   p.path_points_u = {{20, 10}};
-  const ServoParams sp{p, {}, {}};
+  const ServoParams sp = under_equal_control(p);
   ServoState state(sp);
   auto hand = relaxed_hand(p);
   for (int tick = 0; tick < 3000; ++tick) {

@@ -21,10 +21,17 @@ Level four_targets() {
   return l;
 }
 
+// the model a run of the level builds its rules from
+ModelParams model_of(const Level& level) {
+  ModelParams m = default_params(level.version);
+  apply_level(level, m);
+  return m;
+}
+
 // the message after a trial of `now_s` that followed one of `previous_s`
 Message message_after(double previous_s, double now_s) {
   Level level = four_targets();
-  RulesParams p = make_rules_params(level, 0, 1);
+  RulesParams p = make_rules_params(level, model_of(level), 0, 1);
   RulesState s;
   s.previous_completion_s = previous_s;
   s.trial_start_s = 0.0;
@@ -56,7 +63,7 @@ TEST(Rules, MessageFollowsTheCompletionTimeRule) {
 }
 
 TEST(Rules, CountdownLastsTenCountsOfTheConfiguredLength) {
-  RulesParams p = make_rules_params(four_targets(), 1, 1);
+  RulesParams p = make_rules_params(four_targets(), model_of(four_targets()), 1, 1);
   p.count_s = 0.3;
   derive_rules_constants(p);
   EXPECT_EQ(p.count_ticks, 300);
@@ -91,7 +98,7 @@ struct PathProbe {
 };
 
 PathProbe probe(Level level) {
-  PathProbe p{level, make_rules_params(level, 0, 1), {}};
+  PathProbe p{level, make_rules_params(level, model_of(level), 0, 1), {}};
   return p;
 }
 

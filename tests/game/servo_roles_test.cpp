@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include "game/batch_runner.h"
+#include "game/config.h"
+#include "game/input_error.h"
 #include "game/run_setup.h"
 #include "haptics/scripted_stylus.h"
 
@@ -73,15 +75,20 @@ TEST(ServoRoles, CuesChangeNothingInTheBoardPlane) {
   EXPECT_TRUE(cued);
 }
 
+// the stiffness a run of `setup` plays with at its first tick
+haptics::Stiffness first_stiffness(const RunSetup& setup) {
+  return ServoState(setup.params).stiffness;
+}
+
 TEST(ServoRoles, ConditionsSetTheThesisStiffnesses) {
-  EXPECT_EQ(setup_for("EC", {}).params.model.stiffness.k_hn_N_per_u.x(), 0.25);
-  EXPECT_EQ(setup_for("EC", {}).params.model.stiffness.k_cn_N_per_u.x(), 0.25);
+  EXPECT_EQ(first_stiffness(setup_for("EC", {})).k_hn_N_per_u.x(), 0.25);
+  EXPECT_EQ(first_stiffness(setup_for("EC", {})).k_cn_N_per_u.x(), 0.25);
   RunChoices ng;
   ng.game = GameVersion::kOriginal;
   ng.condition = "NG";
   const RunSetup o = make_run_setup(ng);
-  EXPECT_EQ(o.params.model.stiffness.k_hn_N_per_u.x(), 0.09);
-  EXPECT_EQ(o.params.model.stiffness.k_cn_N_per_u.x(), 0.0);
+  EXPECT_EQ(first_stiffness(o).k_hn_N_per_u.x(), 0.09);
+  EXPECT_EQ(first_stiffness(o).k_cn_N_per_u.x(), 0.0);
   RunChoices re = ng;
   re.condition = "RE";
   re.trials = 10;
@@ -139,6 +146,24 @@ TEST(ServoRoles, FixedThresholdsOutlastThePracticeGame) {
   const PracticeRun seeded = play_practice({});
   ASSERT_EQ(seeded.calibrations.size(), 1u);
   EXPECT_NE(seeded.calibrations[0].tau_high_N.x(), haptics::kSeedMean_N + haptics::kSeedSigma_N);
+}
+
+TEST(ServoRoles, AConfigStiffnessReachesEcAndIsRefusedUnderRe) {
+  const auto with = [](const std::string& condition, const std::string& config) {
+    RunChoices c;
+    c.game = GameVersion::kModified;
+    c.condition = condition;
+    return make_run_setup(c, [&](ModelParams& m) { apply_config_text(config, "c.json", m); });
+  };
+  const RunSetup ec = with("EC", R"({"stiffness": {"k_hn_N_per_u": 2.0, "k_cn_N_per_u": 0}})");
+  const haptics::Stiffness k = first_stiffness(ec);
+  EXPECT_EQ(k.k_hn_N_per_u, Eigen::Vector2d(2.0, 2.0));
+  EXPECT_EQ(k.k_cn_N_per_u, Eigen::Vector2d(0.0, 0.0));
+  // the role output (icons, view) is built from the same value
+  EXPECT_EQ(ec.params.condition.roles.params.human_end.k_hn_N_per_u, 2.0);
+  EXPECT_THROW(with("RE", R"({"stiffness": {"k_hn_N_per_u": 2.0}})"), InputError);
+  EXPECT_THROW(with("VHC", R"({"stiffness": {"k_cn_N_per_u": 0.1}})"), InputError);
+  EXPECT_THROW(with("EC", R"({"stiffness": {"k_hn_N_per_u": [0.1, 0.2]}})"), InputError);
 }
 
 }  // namespace

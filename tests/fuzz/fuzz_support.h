@@ -7,6 +7,7 @@
 // leaving a parser is a finding: it is printed with its type and the process
 // aborts, so libFuzzer saves the input as a crash.
 
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -16,6 +17,7 @@
 #include <string_view>
 #include <typeinfo>
 
+#include <signal.h>
 #include <unistd.h>
 
 #include "game/input_error.h"
@@ -38,7 +40,9 @@ void expect_only_input_errors(F&& parse) {
 }
 
 // a folder of this process in /dev/shm (or the temporary folder when there is
-// no /dev/shm), removed at exit; inputs written there never touch a disk
+// no /dev/shm), removed at exit; inputs written there never touch a disk.
+// libFuzzer mostly ends with _Exit, skipping atexit: the folders
+// of processes that are gone are removed when the next one starts
 inline const std::filesystem::path& scratch_dir() {
   static const std::filesystem::path dir = [] {
     namespace fs = std::filesystem;
@@ -46,6 +50,13 @@ inline const std::filesystem::path& scratch_dir() {
     fs::path base = "/dev/shm";
     if (!fs::is_directory(base, ec) || access(base.c_str(), W_OK) != 0)
       base = fs::temp_directory_path();
+    for (const auto& old : fs::directory_iterator(base, ec)) {
+      const std::string name = old.path().filename().string();
+      if (name.rfind("hb-fuzz-", 0) != 0) continue;
+      const long pid = std::strtol(name.c_str() + 8, nullptr, 10);
+      if (pid > 0 && kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)
+        fs::remove_all(old.path(), ec);
+    }
     fs::path d = base / ("hb-fuzz-" + std::to_string(getpid()));
     fs::create_directories(d);
     std::atexit([] {

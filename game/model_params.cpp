@@ -7,7 +7,7 @@ namespace hb::game {
 namespace {
 
 // Appendix A prints some gains per servo tick (docs/model.md); these convert.
-constexpr double kTick_s = 0.001;
+constexpr double kTick_s = haptics::kServoPeriod_s;
 constexpr double per_tick2_to_per_s2(double g) {
   return g / (kTick_s * kTick_s);
 }
@@ -63,7 +63,6 @@ ModelParams default_params(GameVersion version) {
   ModelParams p;
   p.version = version;
   p.board.ball_mass_kg = kBallMass_kg;
-  p.negotiation.dt_s = kTick_s;
   if (version == GameVersion::kOriginal) {
     set_original(p);
   } else {

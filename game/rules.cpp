@@ -6,6 +6,7 @@
 
 #include "haptics/polygon.h"
 #include "haptics/segment.h"
+#include "haptics/servo_period.h"
 
 namespace hb::game {
 namespace {
@@ -65,7 +66,8 @@ void end_trial(const RulesParams& p, RulesState& s, double t_s, const Eigen::Vec
                RulesOutput& out) {
   Event end = event_at(EventType::kTrialEnd, t_s, s, ball);
   // whole ticks, so that the time prints as it reads (98.136, not 98.13600000000001)
-  end.completion_time_s = std::round((t_s - s.trial_start_s) / p.dt_s) / std::round(1.0 / p.dt_s);
+  end.completion_time_s = std::round((t_s - s.trial_start_s) / haptics::kServoPeriod_s) /
+                          std::round(1.0 / haptics::kServoPeriod_s);
   end.count = s.faults;
   emit(out, end);
   if (p.version == GameVersion::kModified) {
@@ -264,7 +266,7 @@ void derive_rules_constants(RulesParams& p) {
   if (!(p.count_s > 0.0) || !std::isfinite(p.count_s))
     throw std::invalid_argument("rules.count_s: must be > 0");
   if (p.countdown_counts < 1) throw std::invalid_argument("rules.countdown_counts: must be >= 1");
-  p.count_ticks = std::max<std::int64_t>(1, std::llround(p.count_s / p.dt_s));
+  p.count_ticks = std::max<std::int64_t>(1, std::llround(p.count_s / haptics::kServoPeriod_s));
 }
 
 RulesParams make_rules_params(const Level& level, const ModelParams& model, int trials,

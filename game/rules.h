@@ -86,7 +86,6 @@ struct RulesParams {
   // completion-time improvements for the end messages (docs/game-rules.md)
   double much_better_gain = 0.10;
   double excellent_gain = 0.25;
-  double dt_s = 0.001;
   // derived at load
   std::int64_t count_ticks = 500;
 };

@@ -1,5 +1,6 @@
 #include "haptics/cues.h"
 
+#include "haptics/servo_period.h"
 #include "haptics/splitmix64.h"
 
 #include <algorithm>
@@ -65,10 +66,9 @@ double approach(double envelope, bool on, double step) {
 }  // namespace
 
 CueModel compile_cue_model(const CueParams& p) {
-  require_positive("dt_s", p.dt_s);
-  require_below_nyquist("buzz_frequency_Hz", p.buzz_frequency_Hz, p.dt_s);
-  require_below_nyquist("tremor_min_Hz", p.tremor_min_Hz, p.dt_s);
-  require_below_nyquist("tremor_max_Hz", p.tremor_max_Hz, p.dt_s);
+  require_below_nyquist("buzz_frequency_Hz", p.buzz_frequency_Hz, kServoPeriod_s);
+  require_below_nyquist("tremor_min_Hz", p.tremor_min_Hz, kServoPeriod_s);
+  require_below_nyquist("tremor_max_Hz", p.tremor_max_Hz, kServoPeriod_s);
   if (p.tremor_min_Hz > p.tremor_max_Hz) {
     reject("tremor_min_Hz", p.tremor_min_Hz, "must not exceed tremor_max_Hz");
   }
@@ -78,11 +78,11 @@ CueModel compile_cue_model(const CueParams& p) {
   if (!std::isfinite(p.fade_s) || p.fade_s < 0.0) reject("fade_s", p.fade_s, "must be >= 0");
   CueModel m;
   m.params = p;
-  m.buzz_dphase_rad = kTwoPi * p.buzz_frequency_Hz * p.dt_s;
-  m.two_pi_dt_s = kTwoPi * p.dt_s;
-  const double fade_ticks = std::round(p.fade_s / p.dt_s);
+  m.buzz_dphase_rad = kTwoPi * p.buzz_frequency_Hz * kServoPeriod_s;
+  m.two_pi_dt_s = kTwoPi * kServoPeriod_s;
+  const double fade_ticks = std::round(p.fade_s / kServoPeriod_s);
   m.fade_step = fade_ticks >= 1.0 ? 1.0 / fade_ticks : 1.0;
-  const double hold_ticks = std::round(p.tremor_hold_s / p.dt_s);
+  const double hold_ticks = std::round(p.tremor_hold_s / kServoPeriod_s);
   if (hold_ticks < 1.0 || hold_ticks > 1e9) {
     reject("tremor_hold_s", p.tremor_hold_s, "must span 1 to 1e9 ticks");
   }

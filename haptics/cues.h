@@ -36,8 +36,6 @@ inline constexpr double kCueFade_s = 0.02;
 inline constexpr double kCueAmplitudeLimit_N = 1.4;
 
 struct CueParams {
-  // the servo period (thesis L308: 1 kHz)
-  double dt_s = 0.001;
   double buzz_frequency_Hz = kBuzzFrequency_Hz;
   double buzz_amplitude_N = kBuzzAmplitude_N;
   double tremor_min_Hz = kTremorMin_Hz;

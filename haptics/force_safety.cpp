@@ -13,7 +13,6 @@ ForceSafetyParams make_force_safety_params(const DeviceLimits& limits, double ra
   ForceSafetyParams p;
   p.peak_force_N = limits.peak_force_N;
   p.ramp_time_s = ramp_time_s;
-  p.dt_s = dt_s;
   p.ramp_ticks = std::llround(ramp_time_s / dt_s);
   return p;
 }

@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include "haptics/servo_period.h"
 #include "haptics/stylus.h"  // DeviceLimits
 
 namespace hb::haptics {
@@ -21,14 +22,12 @@ struct ForceSafetyParams {
   // hand on the first tick; 1 s is long enough to feel as a smooth onset and
   // short against a 15-game session (docs/devices.md, "Start ramp")
   double ramp_time_s = 1.0;
-  // the servo period (thesis L308: 1 kHz)
-  double dt_s = 0.001;
   // per-tick constant, computed once by make_force_safety_params
   std::int64_t ramp_ticks = 1000;
 };
 
 ForceSafetyParams make_force_safety_params(const DeviceLimits& limits, double ramp_time_s = 1.0,
-                                           double dt_s = 0.001);
+                                           double dt_s = kServoPeriod_s);
 
 struct ForceSafetyState {
   // ticks since the start (or the last restart) of the ramp

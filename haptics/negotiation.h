@@ -15,6 +15,8 @@
 
 #include <Eigen/Core>
 
+#include "haptics/servo_period.h"
+
 namespace hb::haptics {
 
 struct NegotiationParams {
@@ -26,8 +28,9 @@ struct NegotiationParams {
   double kp_ct_per_s2 = 5.0;
   // Table A.3 K_d,CT = 3.5e-3 per tick = 3.5 s^-1
   double kd_ct_per_s = 3.5;
-  // the servo period (thesis L308: the state is recorded at 1 kHz)
-  double dt_s = 0.001;
+  // the servo period: kServoPeriod_s, not a copy (the application reads
+  // it here; one value, no storage)
+  static constexpr double dt_s = kServoPeriod_s;
 };
 
 // the stiffnesses in force at this tick (the role policy changes them)

@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "haptics/servo_period.h"
+
 namespace hb::haptics {
 namespace {
 
@@ -55,7 +57,7 @@ void validate_adaptive(const RoleParams& p) {
 }
 
 void compile_window(const RoleParams& p, RoleModel& m) {
-  m.window_ticks = ticks_of("window_s", p.window_s, p.dt_s);
+  m.window_ticks = ticks_of("window_s", p.window_s, kServoPeriod_s);
   if (m.window_ticks > kWindowCapacity_ticks) {
     reject("window_s", p.window_s, "exceeds the window capacity of 2048 ticks");
   }
@@ -71,7 +73,7 @@ void compile_window(const RoleParams& p, RoleModel& m) {
 
 void compile_fsm(const RoleParams& p, RoleModel& m) {
   compile_window(p, m);
-  m.transition_ticks = ticks_of("transition_s", p.transition_s, p.dt_s);
+  m.transition_ticks = ticks_of("transition_s", p.transition_s, kServoPeriod_s);
   const double n = m.transition_ticks;
   m.dk_hn_N_per_u_per_tick = (p.robot_end.k_hn_N_per_u - p.human_end.k_hn_N_per_u) / n;
   m.dk_cn_N_per_u_per_tick = (p.robot_end.k_cn_N_per_u - p.human_end.k_cn_N_per_u) / n;
@@ -79,7 +81,7 @@ void compile_fsm(const RoleParams& p, RoleModel& m) {
     validate_fixed_thresholds(p);
   } else {
     validate_adaptive(p);
-    m.adapt_alpha = forgetting_alpha(p.adapt_time_constant_s, p.dt_s);
+    m.adapt_alpha = forgetting_alpha(p.adapt_time_constant_s, kServoPeriod_s);
   }
 }
 
@@ -283,7 +285,6 @@ CalibrationResult apply_calibration(const RoleModel& m, RolePolicyState& s,
 RoleModel compile_role_model(const RoleParams& p) {
   RoleModel m;
   m.params = p;
-  require_positive("dt_s", p.dt_s);
   validate_pair("human_end", p.human_end);
   validate_pair("robot_end", p.robot_end);
   m.channels = p.layout == FsmLayout::kPerAxis ? 2 : 1;

@@ -91,8 +91,6 @@ struct RoleParams {
   PolicyKind policy = PolicyKind::kFsm;
   FsmLayout layout = FsmLayout::kNorm;
   ThresholdMode thresholds = ThresholdMode::kAdaptive;
-  // the servo period (thesis L308: 1 kHz)
-  double dt_s = 0.001;
   // S1 and S3 stiffnesses; S2 and S4 ramp linearly between them (L279, L453)
   StiffnessPair human_end = kHumanControlModified;
   StiffnessPair robot_end = kRobotControlModified;

@@ -190,9 +190,6 @@ TEST(Cues, BadParamsAreRejectedNamingTheField) {
   p.fade_s = -1.0;
   expect_rejected(p, "fade_s");
   p = CueParams{};
-  p.dt_s = 0.0;
-  expect_rejected(p, "dt_s");
-  p = CueParams{};
   p.tremor_hold_s = 0.0;
   expect_rejected(p, "tremor_hold_s");
   EXPECT_NO_THROW(compile_cue_model(CueParams{}));

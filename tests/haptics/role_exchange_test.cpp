@@ -384,9 +384,6 @@ TEST(RoleExchange, BadParamsAreRejectedAtLoadNamingTheField) {
   fix_thresholds(p, 0.5, nan);
   expect_rejected(p, "tau_high_N");
   p = good;
-  p.dt_s = nan;
-  expect_rejected(p, "dt_s");
-  p = good;
   p.seed_sigma_N = -1.0;
   expect_rejected(p, "seed_sigma_N");
   p = good;

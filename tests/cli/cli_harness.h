@@ -18,6 +18,12 @@ std::filesystem::path fresh_dir(const std::string& name);
 // runs `hapticboard ARGS` (ARGS as a shell fragment, paths quoted by the caller)
 Result run_hapticboard(const std::string& args);
 
+// starts `hapticboard ARGS` in the background (output discarded); its pid
+int spawn_hapticboard(const std::string& args);
+
+// waits for a spawned run; its exit status, or -1 when a signal killed it
+int wait_exit_status(int pid);
+
 void write_file(const std::filesystem::path& path, const std::string& text);
 std::string read_file(const std::filesystem::path& path);
 

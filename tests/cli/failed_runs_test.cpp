@@ -29,22 +29,6 @@ std::size_t lines_of(const std::string& text) {
   return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
 }
 
-pid_t spawn(const std::string& args) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    const std::string cmd = std::string("exec '") + HB_BINARY + "' " + args + " >/dev/null 2>&1";
-    ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  return pid;
-}
-
-int wait_status(pid_t pid) {
-  int raw = 0;
-  ::waitpid(pid, &raw, 0);
-  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-}
-
 TEST(FailedRun, MaxTimeKeepsEveryTickAndMarksTheLogsEnd) {
   const auto dir = fresh_dir("max_time");
   const Result r = run_hapticboard(
@@ -79,11 +63,11 @@ TEST(FailedRun, ARunThatEndsAsAskedHasNoMark) {
 
 TEST(FailedRun, InterruptMarksTheLogInterrupted) {
   const auto dir = fresh_dir("interrupt_mark");
-  const pid_t pid = spawn("run --stylus simulated --trials 200 --max-time 100000 --log " +
-                          quoted(dir / "log.csv"));
+  const pid_t pid = spawn_hapticboard(
+      "run --stylus simulated --trials 200 --max-time 100000 --log " + quoted(dir / "log.csv"));
   ::usleep(1000 * 1000);
   ::kill(pid, SIGINT);
-  EXPECT_EQ(wait_status(pid), 130);
+  EXPECT_EQ(wait_exit_status(pid), 130);
   EXPECT_EQ(last_line(read_file(dir / "log.csv")).rfind("# run ended: interrupted at t = ", 0), 0u);
   std::filesystem::remove_all(dir);
 }
@@ -96,9 +80,9 @@ TEST(RenderInterrupt, SigtermEndsWith130AndAWholeVideo) {
                             quoted(dir / "log.csv") + " --events " + quoted(dir / "e.jsonl"))
                 .status,
             0);
-  const pid_t pid =
-      spawn("render " + quoted(dir / "log.csv") + " --events " + quoted(dir / "e.jsonl") +
-            " --size 320x180 --video " + quoted(dir / "v.mp4"));
+  const pid_t pid = spawn_hapticboard("render " + quoted(dir / "log.csv") + " --events " +
+                                      quoted(dir / "e.jsonl") + " --size 320x180 --video " +
+                                      quoted(dir / "v.mp4"));
   // signalled once the encoder has written frames into its hidden file
   const auto partial = dir / ".v.mp4.partial.mp4";
   for (int i = 0; i < 600; ++i) {
@@ -107,7 +91,7 @@ TEST(RenderInterrupt, SigtermEndsWith130AndAWholeVideo) {
     ::usleep(100 * 1000);
   }
   ::kill(pid, SIGTERM);
-  EXPECT_EQ(wait_status(pid), 130);
+  EXPECT_EQ(wait_exit_status(pid), 130);
   // a playable video of the frames drawn: ffprobe reads its frames
   const std::string probe =
       "ffprobe -v error -count_frames -select_streams v:0 -show_entries "

@@ -102,32 +102,15 @@ TEST(RealtimeCli, FiveSecondsWithTheSimulatedPlayerOnTime) {
   std::filesystem::remove_all(dir);
 }
 
-// starts hapticboard ARGS in the background; returns its pid
-pid_t spawn(const std::string& args) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    const std::string cmd = std::string("exec '") + HB_BINARY + "' " + args + " >/dev/null 2>&1";
-    ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  return pid;
-}
-
-int wait_status(pid_t pid) {
-  int raw = 0;
-  ::waitpid(pid, &raw, 0);
-  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-}
-
 TEST(RealtimeCli, InterruptKeepsWholeRowsAndSaysSo) {
   for (const std::string mode : {"--realtime --duration 60", "--trials 200 --max-time 100000"}) {
     const auto dir = fresh_dir("interrupt");
-    const pid_t pid = spawn("run --stylus simulated --condition RE " + mode + " --log " +
-                            quoted(dir / "log.csv") + " --events " + quoted(dir / "e.jsonl") +
-                            " --summary " + quoted(dir / "s.json"));
+    const pid_t pid = spawn_hapticboard(
+        "run --stylus simulated --condition RE " + mode + " --log " + quoted(dir / "log.csv") +
+        " --events " + quoted(dir / "e.jsonl") + " --summary " + quoted(dir / "s.json"));
     ::usleep(1500 * 1000);
     ::kill(pid, SIGINT);
-    EXPECT_EQ(wait_status(pid), 130) << mode;
+    EXPECT_EQ(wait_exit_status(pid), 130) << mode;
     const std::string log = read_file(dir / "log.csv");
     EXPECT_GT(rows_of(log), 500u) << mode;
     EXPECT_TRUE(whole_rows(log)) << mode;
@@ -140,17 +123,17 @@ TEST(RealtimeCli, InterruptKeepsWholeRowsAndSaysSo) {
 TEST(RealtimeCli, NetworkDeviceDrivesTheHipAndItsSilenceEndsTheRun) {
   const auto dir = fresh_dir("udp");
   const int port = 47000 + static_cast<int>(::getpid() % 1000);
-  const pid_t game =
-      spawn("run --stylus udp:" + std::to_string(port) + " --realtime --duration 30 --log " +
-            quoted(dir / "log.csv") + " --events " + quoted(dir / "e.jsonl") + " --summary " +
-            quoted(dir / "s.json"));
+  const pid_t game = spawn_hapticboard(
+      "run --stylus udp:" + std::to_string(port) + " --realtime --duration 30 --log " +
+      quoted(dir / "log.csv") + " --events " + quoted(dir / "e.jsonl") + " --summary " +
+      quoted(dir / "s.json"));
   ::usleep(500 * 1000);
   const std::string client = "python3 '" + kSource + "/scripts/udp-reference-client' --port " +
                              std::to_string(port) + " --duration 2 --circle 40 --bad huge:5 > " +
                              quoted(dir / "client.txt") + " 2>&1";
   EXPECT_EQ(std::system(client.c_str()), 0);
   // the client stopped: the device times out, the force goes to zero, the run ends
-  EXPECT_EQ(wait_status(game), 1);
+  EXPECT_EQ(wait_exit_status(game), 1);
   const std::string log = read_file(dir / "log.csv");
   EXPECT_TRUE(whole_rows(log));
   EXPECT_GT(rows_of(log), 1500u);

@@ -8,9 +8,9 @@
 #include <unistd.h>
 
 #include <atomic>
-#include <limits>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <optional>
@@ -347,9 +347,9 @@ TEST(UdpDevice, DropsAndCountsBadDatagramsAndTheServoKeepsTheLastGoodPosition) {
   client.send_position(1000, {kNaN, 0.0, 0.0});
   client.send_position(1001, {0.0, 0.0, kInf});
   client.send_position(1002, {0.0, -kInf, 0.0});
-  client.send_position(1003, {1e308, 0.0, 0.0});    // finite: out of workspace
+  client.send_position(1003, {1e308, 0.0, 0.0});  // finite: out of workspace
   client.send_position(1004, {0.0, 0.0, -1e308});
-  client.send_position(1005, {150.5, 0.0, 0.0});    // just beyond 1.5 x 100 mm
+  client.send_position(1005, {150.5, 0.0, 0.0});  // just beyond 1.5 x 100 mm
   client.send_position(1006, {0.0, 151.0, 0.0});
   const pr::PositionBytes whole = position_bytes(1007, {50.0, 10.0, -25.0});
   client.send_bytes(resized(whole, 47));   // truncated
@@ -414,12 +414,24 @@ TEST(UdpDevice, ForcesStayThoseOfGoodPositionsWhileBadDatagramsArriveBetweenThem
     // one bad datagram before every good one, six kinds in turn; the bad
     // positions take a sequence number of their own, as a device's would
     switch (i % 6) {
-      case 0: client.send_position(++seq, {kNaN, 0.0, 0.0}); break;
-      case 1: client.send_position(++seq, {0.0, 0.0, -kInf}); break;
-      case 2: client.send_position(++seq, {0.0, 1e308, 0.0}); break;
-      case 3: client.send_position(++seq, {170.0, 0.0, 0.0}); break;
-      case 4: client.send_bytes(resized(position_bytes(seq + 1, kOrigin), 40)); break;
-      default: client.send_bytes(resized(position_bytes(seq + 1, kOrigin), 56)); break;
+      case 0:
+        client.send_position(++seq, {kNaN, 0.0, 0.0});
+        break;
+      case 1:
+        client.send_position(++seq, {0.0, 0.0, -kInf});
+        break;
+      case 2:
+        client.send_position(++seq, {0.0, 1e308, 0.0});
+        break;
+      case 3:
+        client.send_position(++seq, {170.0, 0.0, 0.0});
+        break;
+      case 4:
+        client.send_bytes(resized(position_bytes(seq + 1, kOrigin), 40));
+        break;
+      default:
+        client.send_bytes(resized(position_bytes(seq + 1, kOrigin), 56));
+        break;
     }
     const double a = 0.05 * static_cast<double>(i);
     const Eigen::Vector3d mm{80.0 * std::cos(a), 30.0, -80.0 * std::sin(a)};
@@ -472,19 +484,25 @@ TEST(UdpDevice, BadDatagramsAreNoFirstPacket) {
   EXPECT_EQ(device.counters().sent, 0u);
 }
 
+// sequences 1..10 at the centre, each answered; returns the clock read before
+// the last send: the device stamps a packet when it arrives, which is no
+// earlier, so the silence it measures is at least as long as the caller's
+std::int64_t send_ten_good(TestClient& client) {
+  std::int64_t last_sent = 0;
+  for (std::uint64_t seq = 1; seq <= 10; ++seq) {
+    last_sent = monotonic_now_ns();
+    client.send_position(seq, kOrigin);
+    EXPECT_TRUE(client.receive());
+  }
+  return last_sent;
+}
+
 TEST(UdpDevice, SilenceLongerThanTheTimeoutLatchesTimedOutAndZeroForce) {
   UdpDevice device(test_device());
   device.start();
   TestClient client(device.port());
   device.write_force_N({1.0, 2.0, 3.0});
-  // the clock is read before the last send: the device stamps the packet when it
-  // arrives, which is no earlier, so its silence is at least as long as ours
-  std::int64_t last_sent = 0;
-  for (std::uint64_t seq = 1; seq <= 10; ++seq) {
-    last_sent = monotonic_now_ns();
-    client.send_position(seq, kOrigin);
-    ASSERT_TRUE(client.receive());
-  }
+  const std::int64_t last_sent = send_ten_good(client);
   EXPECT_EQ(device.state(), DeviceState::kLive);
   while (!device.timed_out() && monotonic_now_ns() - last_sent < 2000 * kMs) {
     wait_until_ns(monotonic_now_ns() + kMs, 0);
@@ -512,12 +530,7 @@ TEST(UdpDevice, ABurstOfBadDatagramsLongerThanTheTimeoutLatchesTimedOut) {
   device.start();
   TestClient client(device.port());
   device.write_force_N({1.0, 2.0, 3.0});
-  std::int64_t last_good = 0;
-  for (std::uint64_t seq = 1; seq <= 10; ++seq) {
-    last_good = monotonic_now_ns();
-    client.send_position(seq, kOrigin);
-    ASSERT_TRUE(client.receive());
-  }
+  const std::int64_t last_good = send_ten_good(client);
   EXPECT_EQ(device.state(), DeviceState::kLive);
   // a bad datagram about every millisecond, far more often than the 100 ms
   // timeout: were any of them taken as a sign of life, this would run the
@@ -526,10 +539,18 @@ TEST(UdpDevice, ABurstOfBadDatagramsLongerThanTheTimeoutLatchesTimedOut) {
   std::uint64_t seq = 10;
   while (!device.timed_out() && monotonic_now_ns() - last_good < 2000 * kMs) {
     switch (bad % 4) {
-      case 0: client.send_position(++seq, {kNaN, 0.0, 0.0}); break;
-      case 1: client.send_position(++seq, {0.0, 0.0, 1e308}); break;
-      case 2: client.send_position(++seq, {0.0, 0.0, 200.0}); break;
-      default: client.send_bytes(resized(position_bytes(seq + 1, kOrigin), 47)); break;
+      case 0:
+        client.send_position(++seq, {kNaN, 0.0, 0.0});
+        break;
+      case 1:
+        client.send_position(++seq, {0.0, 0.0, 1e308});
+        break;
+      case 2:
+        client.send_position(++seq, {0.0, 0.0, 200.0});
+        break;
+      default:
+        client.send_bytes(resized(position_bytes(seq + 1, kOrigin), 47));
+        break;
     }
     ++bad;
     wait_until_ns(monotonic_now_ns() + kMs, 0);

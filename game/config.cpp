@@ -8,6 +8,8 @@
 #include "game/input_error.h"
 #include "game/json_input.h"
 #include "game/text_file.h"
+#include "haptics/polygon.h"
+#include "haptics/segment.h"
 
 namespace hb::game {
 namespace {
@@ -224,6 +226,22 @@ std::pair<std::string, std::string> board_problem(const ModelParams& p) {
       if (!inside(v, 0.0))
         return {"board", "the level's pits[" + std::to_string(i) + "] lies outside the board"};
     }
+  }
+  // the level's own checks of the ball's start (docs/levels.md), again with
+  // the config's ball: not on a cylinder, not over a pit
+  const Eigen::Vector2d& start = p.board.ball_start_u;
+  const double r = p.board.ball_radius_u;
+  for (std::size_t i = 0; i < p.board.cylinders.size(); ++i) {
+    const physics::Cylinder& c = p.board.cylinders[i];
+    if ((c.centre_u - start).norm() < c.radius_u + r)
+      return {"board", "the ball starts on the level's cylinders[" + std::to_string(i) + "]"};
+  }
+  for (std::size_t i = 0; i < p.board.gates.size(); ++i) {
+    const std::vector<Eigen::Vector2d>& poly = p.board.gates[i].polygon_u;
+    bool over = haptics::inside_polygon(poly, start);
+    for (std::size_t k = 0; k < poly.size() && !over; ++k)
+      over = haptics::segment_distance(poly[k], poly[(k + 1) % poly.size()], start) < r;
+    if (over) return {"board", "the ball starts over the level's pits[" + std::to_string(i) + "]"};
   }
   return {};
 }

@@ -254,5 +254,17 @@ TEST(ConfigKeys, TheBoardOfAConfigReachesTheRulesAndTheLevel) {
   EXPECT_EQ(d.setup.params.model.path.reach_radius_u, 4.0);
 }
 
+// the level's checks of the ball's start hold for the config's ball too
+TEST(ConfigKeys, ABallTheConfigPutsOnACylinderOrAPitIsRefused) {
+  const KeyCase k;
+  EXPECT_TRUE(play(k, R"({"board": {"ball_start_u": [24, -24]}})").refused);  // a cylinder
+  EXPECT_TRUE(play(k, R"({"board": {"ball_start_u": [22, -12]}})").refused);  // a pit
+  const Played big = play(k, R"({"board": {"ball_radius_u": 30}})");
+  EXPECT_TRUE(big.refused);
+  EXPECT_NE(big.error.find("the ball starts over the level's pits"), std::string::npos)
+      << big.error;
+  EXPECT_FALSE(play(k, R"({"board": {"ball_start_u": [5, 0]}})").refused) << "open board";
+}
+
 }  // namespace
 }  // namespace hb::game

@@ -61,6 +61,21 @@ std::unique_ptr<haptics::Stylus> make_stylus(const RunChoices& c, const ServoPar
           "", 0, "--persona",
           "expected novice, expert, dominant, submissive or unaware, got " + quote(c.persona));
     }
+    // the simulated player moves its persona's own hand: a config's hand
+    // model would reach nothing, so it is refused (m_per_u, the device's
+    // mapping, does reach the player)
+    const haptics::HandParams d = default_params(m.version).hand;
+    const std::pair<const char*, bool> unused[] = {
+        {"hand.mass_kg", m.hand.mass_kg != d.mass_kg},
+        {"hand.damping_Ns_per_m", m.hand.damping_Ns_per_m != d.damping_Ns_per_m},
+        {"hand.stiffness_N_per_m", m.hand.stiffness_N_per_m != d.stiffness_N_per_m}};
+    for (const auto& [key, changed] : unused) {
+      if (changed) {
+        throw InputError(c.config_path, 0, key,
+                         "applies to a scripted force stylus: --stylus simulated moves its "
+                         "persona's own hand");
+      }
+    }
     // the subject is drawn from the run's seed: one seed, one virtual subject
     return std::make_unique<haptics::SimulatedPlayer>(haptics::draw_subject(*persona, c.seed),
                                                       m.hand.m_per_u, m.negotiation.dt_s,

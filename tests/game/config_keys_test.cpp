@@ -116,6 +116,13 @@ std::map<std::string, KeyCase> cases() {
         changed(std::string("hand.") + k, R"({"hand": {")" + std::string(k) + R"(": )" + v + "}}");
     kc.stylus = kPushes;
     kc.ticks = 8000;
+    // the simulated player has its persona's own hand (m_per_u, the device
+    // mapping, reaches it)
+    KeyCase& sim = c[std::string("hand.") + k + " under a simulated player"];
+    sim = kc;
+    sim.stylus = "simulated";
+    sim.ticks = 3000;
+    sim.refused = std::string(k) != "m_per_u";
   }
   changed("controller.path_u", R"({"controller": {"path_u": [[10, 0]]}})");
   KeyCase& reach = changed("controller.reach_radius_u", R"({"controller": {"reach_radius_u": 8}})");
@@ -168,14 +175,15 @@ Played play(const KeyCase& k, const std::string& config) {
                                      : "scripted:" + in_source(k.stylus);
   c.seed = 5;
   Played p;
+  std::unique_ptr<haptics::Stylus> stylus;
   try {
     p.setup = make_run_setup(c, [&](ModelParams& m) { apply_config_text(config, "k.json", m); });
+    stylus = make_stylus(c, p.setup.params);
   } catch (const InputError& e) {
     p.refused = true;
     p.error = e.what();
     return p;
   }
-  const auto stylus = make_stylus(c, p.setup.params);
   ServoState state(p.setup.params);
   std::ostringstream log;
   char row[2048];

@@ -128,7 +128,7 @@ void agreement(std::vector<BadCase>& out) {
                   " --level l.json && echo ' ' >> l.json";
   out.push_back(changed);
   BadCase config{"render_config_changed_since",
-                 {{"c.json", "{\"hand\": {\"mass_kg\": 0.2}}\n"}},
+                 {{"c.json", "{\"negotiation\": {\"kd_ct_per_s\": 3}}\n"}},
                  kRender,
                  {"config_file", "changed"}};
   config.setup = kRecord + " --config c.json && echo ' ' >> c.json";

@@ -46,7 +46,38 @@ Board::Board(const BoardParams& params)
   add_cylinders(params);
   add_obstacles(params);
   add_gates(params);
+  warm_contact_blocks();
   ball_.position_u = params.ball_start_u;
+}
+
+// Box2D's block allocator takes a chunk from malloc the first time a block
+// of a size is asked for: the first contact of each kind (ball on wall,
+// cylinder, obstacle, pit edge) would allocate inside the 1 kHz step. One
+// contact of every kind, made here far off the board by a step of zero
+// length (no body moves) and destroyed, leaves those blocks on the
+// allocator's free lists (tests/game/servo_allocation_test.cpp)
+void Board::warm_contact_blocks() {
+  const b2Vec2 far(1.0e4f, 1.0e4f);
+  b2BodyDef moving;
+  moving.type = b2_dynamicBody;
+  moving.position = far;
+  b2Body* probe = world_->CreateBody(&moving);
+  b2CircleShape circle;
+  circle.m_radius = 1.0f;
+  probe->CreateFixture(&circle, 1.0f);
+  b2BodyDef fixed;
+  fixed.position = far;
+  b2Body* target = world_->CreateBody(&fixed);
+  target->CreateFixture(&circle, 0.0f);
+  b2PolygonShape box;
+  box.SetAsBox(0.5f, 0.5f);
+  target->CreateFixture(&box, 0.0f);
+  b2EdgeShape edge;
+  edge.SetTwoSided(b2Vec2(-1.0f, 0.0f), b2Vec2(1.0f, 0.0f));  // body-local, as the others
+  target->CreateFixture(&edge, 0.0f);
+  world_->Step(0.0f, velocity_iterations_, position_iterations_);
+  world_->DestroyBody(probe);
+  world_->DestroyBody(target);
 }
 
 Board::~Board() = default;

@@ -98,6 +98,7 @@ class Board {
   void add_cylinders(const BoardParams& params);
   void add_obstacles(const BoardParams& params);
   void add_gates(const BoardParams& params);
+  void warm_contact_blocks();
   class GateFilter;
 
   std::unique_ptr<b2World> world_;

@@ -1,7 +1,6 @@
 #include "game/recorded_run.h"
 
 #include <cmath>
-#include <cstdio>
 
 #include <nlohmann/json.hpp>
 
@@ -117,14 +116,7 @@ RecordedRun read_recorded_events(const std::string& path) {
 }
 
 std::string file_hash(const std::string& path) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  for (const unsigned char c : read_text_file(path)) {
-    h ^= c;
-    h *= 0x100000001b3ull;
-  }
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
-  return hex;
+  return fnv1a64_hex(read_text_file(path));
 }
 
 }  // namespace hb::game

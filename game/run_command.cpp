@@ -1,6 +1,7 @@
 #include "game/run_command.h"
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>

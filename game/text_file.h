@@ -19,6 +19,10 @@ std::string_view trim(std::string_view s);
 // the 1-based line of byte offset `pos` in `text`
 int line_of_offset(std::string_view text, std::size_t pos);
 
+// FNV-1a, 64 bit, of `bytes` as 16 hex digits (the identity of a recorded
+// level or config, and of the golden log)
+std::string fnv1a64_hex(std::string_view bytes);
+
 // a whole field as a finite double, or false
 bool parse_finite(std::string_view field, double& value);
 

@@ -8,6 +8,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "game/text_file.h"
+
 namespace hb::test {
 
 std::filesystem::path fresh_dir(const std::string& name) {
@@ -62,14 +64,7 @@ int wait_exit_status(int pid) {
 }
 
 std::string fnv1a64_hex(const std::string& bytes) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  for (const unsigned char c : bytes) {
-    h ^= c;
-    h *= 0x100000001b3ull;
-  }
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
-  return hex;
+  return game::fnv1a64_hex(bytes);
 }
 
 std::size_t entries_in(const std::filesystem::path& dir) {

@@ -26,7 +26,10 @@ find_package(nlohmann_json CONFIG REQUIRED)
 # warnings for our own targets only
 add_library(hb_warnings INTERFACE)
 target_compile_options(hb_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
-                                             -Wno-sign-conversion)
+                                             -Wsign-conversion)
+# results must not depend on whether the compiler fuses a*b+c into one
+# rounding (an FMA): contraction off for every target of ours (docs/model.md)
+add_compile_options(-ffp-contract=off)
 
 add_subdirectory(physics)
 add_subdirectory(haptics)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 
 #include <Eigen/Geometry>
 
@@ -26,7 +27,7 @@ std::array<Eigen::Vector3d, 8> board_corners(const Board& board) {
   const double hx = board.width_u / 2 + board.rim_width_u;
   const double hz = board.depth_u / 2 + board.rim_width_u;
   std::array<Eigen::Vector3d, 8> c;
-  for (int i = 0; i < 8; ++i) {
+  for (std::size_t i = 0; i < c.size(); ++i) {
     const double y = (i & 4) ? board.rim_height_u : -board.thickness_u;
     c[i] = {(i & 1) ? hx : -hx, y, (i & 2) ? hz : -hz};
   }

@@ -80,7 +80,7 @@ void flat_disc(const Eigen::Vector2d& centre_u, double radius_u, double y_u, Col
 void pit_opening(const Pit& pit) {
   glBegin(GL_TRIANGLES);
   for (const auto& t : triangulate(pit.outline_u)) {
-    for (int i : t) vertex_u(pit.outline_u[static_cast<std::size_t>(i)], 0.0);
+    for (std::size_t i : t) vertex_u(pit.outline_u[i], 0.0);
   }
   glEnd();
 }
@@ -91,7 +91,7 @@ void pit_recess(const Pit& pit, double depth_u, Color colour) {
   glBegin(GL_TRIANGLES);
   glNormal3d(0, 1, 0);
   for (const auto& t : triangulate(pts)) {
-    for (int i : t) vertex_u(pts[static_cast<std::size_t>(i)], -depth_u);
+    for (std::size_t i : t) vertex_u(pts[i], -depth_u);
   }
   glEnd();
   const double area2 = signed_area2(pts);

@@ -17,7 +17,8 @@ bool inside_triangle(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const E
 }
 
 // an ear: a convex corner whose triangle holds no other remaining vertex
-bool is_ear(const std::vector<Eigen::Vector2d>& pts, const std::vector<int>& ring, std::size_t i) {
+bool is_ear(const std::vector<Eigen::Vector2d>& pts, const std::vector<std::size_t>& ring,
+            std::size_t i) {
   const std::size_t n = ring.size();
   const Eigen::Vector2d& a = pts[ring[(i + n - 1) % n]];
   const Eigen::Vector2d& b = pts[ring[i]];
@@ -42,11 +43,11 @@ double signed_area2(const std::vector<Eigen::Vector2d>& outline) {
   return sum;
 }
 
-std::vector<std::array<int, 3>> triangulate(const std::vector<Eigen::Vector2d>& outline) {
-  std::vector<std::array<int, 3>> triangles;
+std::vector<std::array<std::size_t, 3>> triangulate(const std::vector<Eigen::Vector2d>& outline) {
+  std::vector<std::array<std::size_t, 3>> triangles;
   if (outline.size() < 3) return triangles;
-  std::vector<int> ring;
-  for (int i = 0; i < static_cast<int>(outline.size()); ++i) ring.push_back(i);
+  std::vector<std::size_t> ring;
+  for (std::size_t i = 0; i < outline.size(); ++i) ring.push_back(i);
   // work on a positively oriented ring so that "convex" means cross > 0
   if (signed_area2(outline) < 0) std::reverse(ring.begin(), ring.end());
   while (ring.size() > 3) {

@@ -2,6 +2,7 @@
 // Triangulation of the simple polygons that outline pits.
 
 #include <array>
+#include <cstddef>
 #include <vector>
 
 #include <Eigen/Core>
@@ -13,6 +14,6 @@ double signed_area2(const std::vector<Eigen::Vector2d>& outline);
 
 // ear clipping: n - 2 triangles of indices into `outline` for a simple polygon
 // (convex or concave, either orientation); empty for fewer than 3 points
-std::vector<std::array<int, 3>> triangulate(const std::vector<Eigen::Vector2d>& outline);
+std::vector<std::array<std::size_t, 3>> triangulate(const std::vector<Eigen::Vector2d>& outline);
 
 }  // namespace hb::render

@@ -41,7 +41,7 @@ void for_each_glyph(Font& font, std::string_view utf8, int size_px, int x, int b
   }
 }
 
-int utf8_length(unsigned char lead) {
+std::size_t utf8_length(unsigned char lead) {
   if (lead < 0x80) return 1;
   if ((lead >> 5) == 0x6) return 2;
   if ((lead >> 4) == 0xE) return 3;
@@ -55,16 +55,18 @@ std::u32string decode_utf8(std::string_view s) {
   std::u32string out;
   for (std::size_t i = 0; i < s.size();) {
     const auto lead = static_cast<unsigned char>(s[i]);
-    const int n = utf8_length(lead);
-    if (n == 0 || i + static_cast<std::size_t>(n) > s.size()) {
+    const std::size_t n = utf8_length(lead);
+    if (n == 0 || i + n > s.size()) {
       out.push_back(kReplacement);
       ++i;
       continue;
     }
     char32_t code = n == 1 ? lead : (lead & (0x7F >> n));
-    for (int k = 1; k < n; ++k) code = (code << 6) | (static_cast<unsigned char>(s[i + k]) & 0x3F);
+    for (std::size_t k = 1; k < n; ++k) {
+      code = (code << 6) | (static_cast<unsigned char>(s[i + k]) & 0x3F);
+    }
     out.push_back(code);
-    i += static_cast<std::size_t>(n);
+    i += n;
   }
   return out;
 }

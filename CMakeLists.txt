@@ -47,3 +47,13 @@ if(HB_FUZZ)
   enable_testing()
   add_subdirectory(tests/fuzz)
 endif()
+
+# cmake --install: the program into <prefix>/bin, the assets into
+# <prefix>/share/hapticboard/assets (README.md "Install"); game/assets_dir.cpp
+# finds them from the running program through HB_ASSETS_FROM_BINDIR
+include(GNUInstallDirs)
+file(RELATIVE_PATH HB_ASSETS_FROM_BINDIR ${CMAKE_INSTALL_FULL_BINDIR}
+     ${CMAKE_INSTALL_FULL_DATADIR}/hapticboard/assets)
+target_compile_definitions(hb_game PRIVATE HB_ASSETS_FROM_BINDIR="${HB_ASSETS_FROM_BINDIR}")
+install(TARGETS hapticboard RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY assets/ DESTINATION ${CMAKE_INSTALL_DATADIR}/hapticboard/assets)

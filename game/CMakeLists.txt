@@ -1,4 +1,5 @@
 add_library(hb_game
+  assets_dir.cpp
   atomic_file.cpp
   batch_runner.cpp
   cli.cpp
@@ -28,7 +29,8 @@ add_library(hb_game
   text_file.cpp
   video_output.cpp)
 target_include_directories(hb_game PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_definitions(hb_game PRIVATE HB_DEFAULT_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+target_compile_definitions(hb_game PRIVATE HB_DEFAULT_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
+                                           HB_BUILD_DIR="${PROJECT_BINARY_DIR}")
 target_link_libraries(hb_game PUBLIC hb_physics hb_haptics hb_render nlohmann_json::nlohmann_json
                               CLI11::CLI11 PRIVATE hb_warnings)
 

@@ -8,6 +8,7 @@
 #include <numeric>
 #include <sstream>
 
+#include "game/assets_dir.h"
 #include "game/input_error.h"
 #include "game/json_input.h"
 #include "game/random.h"
@@ -488,11 +489,6 @@ std::size_t solid_obstacles(const std::vector<physics::Cylinder>& cylinders,
 
 Level load_level(const std::string& path, std::uint64_t seed) {
   return parse_level(read_text_file(path), path, seed);
-}
-
-std::string assets_dir() {
-  const char* env = std::getenv("HAPTICBOARD_ASSETS");
-  return env != nullptr && *env != '\0' ? env : HB_DEFAULT_ASSETS_DIR;
 }
 
 std::string default_level_path(GameVersion version) {

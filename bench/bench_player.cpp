@@ -9,6 +9,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "game/device_io.h"
 #include "game/run_setup.h"
 #include "game/servo.h"
 #include "haptics/path_planner.h"
@@ -43,7 +44,7 @@ void BM_PlayerTick(benchmark::State& bench) {
   static haptics::GameView views[kTicks];
   static Eigen::Vector3d forces[kTicks];
   for (int t = 0; t < kTicks; ++t) {
-    const TickOutput out = servo_step(setup.params, state, driver);
+    const TickOutput out = play_tick(setup.params, state, {&driver, &driver});
     views[t] = state.view;
     forces[t] = out.sample.roles.f_out_N;
   }
@@ -63,7 +64,7 @@ void BM_ServoTickWithPlayer(benchmark::State& bench) {
   const RunSetup setup = game_under_re(bench);
   ServoState state(setup.params);
   haptics::SimulatedPlayer player = make_player(setup.params);
-  for (auto _ : bench) benchmark::DoNotOptimize(servo_step(setup.params, state, player));
+  for (auto _ : bench) benchmark::DoNotOptimize(play_tick(setup.params, state, {&player, &player}));
 }
 
 // one plan of the route round the original game's cylinders (seed 1's

@@ -57,7 +57,7 @@ void BM_ServoStep(benchmark::State& st) {
   const ModelParams& p = sp.model;
   ServoState state(sp);
   haptics::ScriptedStylus stylus(circling_hand(), p.hand, p.negotiation.dt_s, {0, 0});
-  for (auto _ : st) benchmark::DoNotOptimize(servo_step(sp, state, stylus));
+  for (auto _ : st) benchmark::DoNotOptimize(play_tick(sp, state, {&stylus, nullptr}));
 }
 BENCHMARK(BM_ServoStep);
 
@@ -68,7 +68,7 @@ void BM_ServoStepWithLog(benchmark::State& st) {
   haptics::ScriptedStylus stylus(circling_hand(), p.hand, p.negotiation.dt_s, {0, 0});
   // never committed: the temporary file is removed when the log goes away
   CsvLog log(temp_log("hb_bench_step.csv"));
-  for (auto _ : st) log.write(servo_step(sp, state, stylus).sample);
+  for (auto _ : st) log.write(play_tick(sp, state, {&stylus, nullptr}).sample);
 }
 BENCHMARK(BM_ServoStepWithLog);
 
@@ -79,7 +79,7 @@ void BM_Run60sWithLog(benchmark::State& st) {
     ServoState state(sp);
     haptics::ScriptedStylus stylus(circling_hand(), p.hand, p.negotiation.dt_s, {0, 0});
     CsvLog log(temp_log("hb_bench_run.csv"));
-    run_batch(sp, state, stylus, {60000, false}, {&log, nullptr});
+    run_batch(sp, state, {&stylus, nullptr}, {60000, false}, {&log, nullptr});
     log.commit();
   }
   std::filesystem::remove(temp_log("hb_bench_run.csv"));

@@ -5,6 +5,7 @@ add_library(hb_game
   cli.cpp
   condition.cpp
   config.cpp
+  device_io.cpp
   event_log.cpp
   interrupt.cpp
   json_input.cpp
@@ -17,6 +18,7 @@ add_library(hb_game
   realtime_runner.cpp
   recorded_run.cpp
   render_command.cpp
+  replay_stylus.cpp
   frame_state.cpp
   rules.cpp
   run_command.cpp

@@ -94,13 +94,18 @@ void TickConsumer::note_failure(double t_s, const std::string& reason) {
     outputs_.events->write({{"t", t_s}, {"type", "failure"}, {"reason", reason}});
 }
 
-RunStats run_batch(const ServoParams& params, ServoState& state, haptics::Stylus& stylus,
+RunStats run_batch(const ServoParams& params, ServoState& state, const DeviceIo& io,
                    const RunLimits& limits, const RunOutputs& outputs) {
   RunStats stats;
   stats.end = limits.max_ticks_is_failure ? RunEnd::kMaxTime : RunEnd::kDuration;
   TickConsumer consumer(params, outputs, stats);
   for (std::int64_t i = 0; i < limits.max_ticks; ++i) {
-    const TickOutput out = servo_step(params, state, stylus);
+    if (const char* why = input_missing(io, state.tick); *why != '\0') {
+      consumer.note_failure(tick_time_s(state.tick, params.model.negotiation.dt_s), why);
+      stats.end = RunEnd::kFailure;
+      break;
+    }
+    const TickOutput out = play_tick(params, state, io);
     consumer.consume(i, out);
     if (out.finished) {
       stats.end = RunEnd::kTrials;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "game/device_io.h"
 #include "game/event_log.h"
 #include "game/log_csv.h"
 #include "game/servo.h"
@@ -39,7 +40,8 @@ struct TrialTally {
 
 void tally_tick(const Sample& s, TrialTally& tally) noexcept;
 
-// kFailure: a NaN or Inf in the force, or a device that stopped sending
+// kFailure: a NaN or Inf in the force, a device that stopped sending, or a
+// stylus out of input (a replayed log shorter than the run)
 enum class RunEnd { kTrials, kDuration, kMaxTime, kInterrupted, kFailure };
 
 const char* to_string(RunEnd end) noexcept;
@@ -69,7 +71,7 @@ struct RunLimits {
   bool max_ticks_is_failure = false;
 };
 
-RunStats run_batch(const ServoParams& params, ServoState& state, haptics::Stylus& stylus,
+RunStats run_batch(const ServoParams& params, ServoState& state, const DeviceIo& io,
                    const RunLimits& limits, const RunOutputs& outputs);
 
 // what a run's outputs do with one tick: the log row, the events, the trial

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "game/assets_dir.h"
 #include "game/model_params.h"
 #include "haptics/game_view.h"
 
@@ -61,8 +62,6 @@ Level parse_level(const std::string& text, const std::string& path, std::uint64_
 // assets/levels/<original|modified>.json
 std::string default_level_path(GameVersion version);
 
-// the assets folder: $HAPTICBOARD_ASSETS, else the source tree's assets/
-std::string assets_dir();
 
 // the target order of trial `trial` (0-based): docs/levels.md "Target order"
 std::vector<int> trial_order(const Level& level, int trial, std::uint64_t seed);

@@ -64,9 +64,13 @@ void write_ticks(TickRing& ring, TickConsumer& consumer, StraySweeper& sweeper,
 
 // One servo tick on the real-time thread: the step, its output into the ring
 // (never waiting), and whether the run goes on; `end` says why it stops.
-bool servo_tick(const ServoParams& params, ServoState& state, haptics::Stylus& stylus,
+bool servo_tick(const ServoParams& params, ServoState& state, const DeviceIo& io,
                 const DeviceHooks& device, TickRing& ring, std::atomic<RunEnd>& end) {
-  const TickOutput out = servo_step(params, state, stylus);
+  if (*input_missing(io, state.tick) != '\0') {
+    end.store(RunEnd::kFailure);
+    return false;
+  }
+  const TickOutput out = play_tick(params, state, io);
   ring.push_or_drop(out);
   const bool finite = out.sample.roles.f_out_N.allFinite() && state.negotiation.bad_numbers == 0;
   if (out.finished) end.store(RunEnd::kTrials);
@@ -85,7 +89,7 @@ std::string keep_off_servo_core() {
   return g.cpus;
 }
 
-RunStats run_realtime(const ServoParams& params, ServoState& state, haptics::Stylus& stylus,
+RunStats run_realtime(const ServoParams& params, ServoState& state, const DeviceIo& io,
                       const RunLimits& limits, const RunOutputs& outputs, const DeviceHooks& device,
                       RealtimeStats& rt) {
   RunStats stats;
@@ -104,8 +108,8 @@ RunStats run_realtime(const ServoParams& params, ServoState& state, haptics::Sty
   std::jthread writer(
       [&](std::stop_token) { write_ticks(*ring, consumer, sweeper, servo_done, servo_pinned); });
   haptics::RealtimeLoop loop(rp);
-  rt.scheduling = loop.start(
-      [&](std::int64_t) { return servo_tick(params, state, stylus, device, *ring, end); });
+  rt.scheduling =
+      loop.start([&](std::int64_t) { return servo_tick(params, state, io, device, *ring, end); });
   servo_pinned.store(rt.scheduling.cpu != haptics::kNoCpu, std::memory_order_release);
   // a stalled servo thread must not leave a stale force on the hand
   haptics::Watchdog watchdog(loop.heartbeat(), haptics::WatchdogParams{}, [&device] {
@@ -119,7 +123,9 @@ RunStats run_realtime(const ServoParams& params, ServoState& state, haptics::Sty
   writer.join();
   stats.end = end.load();
   if (stats.end == RunEnd::kFailure) {
+    const char* missing = input_missing(io, state.tick);
     rt.reason = state.negotiation.bad_numbers > 0 ? "a NaN or Inf in the force"
+                : *missing != '\0'                ? missing
                                                   : "the device stopped sending";
     consumer.note_failure(stats.last.t_s, rt.reason);
   }

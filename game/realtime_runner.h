@@ -42,7 +42,7 @@ struct DeviceHooks {
 // cores left to them ("0" on two cores).
 std::string keep_off_servo_core();
 
-RunStats run_realtime(const ServoParams& params, ServoState& state, haptics::Stylus& stylus,
+RunStats run_realtime(const ServoParams& params, ServoState& state, const DeviceIo& io,
                       const RunLimits& limits, const RunOutputs& outputs, const DeviceHooks& device,
                       RealtimeStats& rt);
 

@@ -151,10 +151,10 @@ constexpr double kStartRamp_s = 1.0;
 
 // the stylus of a run; the servo step limits and ramps its force
 struct Device {
-  std::unique_ptr<haptics::Stylus> stylus;
+  OwnedStylus owned;
   haptics::UdpDevice* udp = nullptr;
   std::optional<haptics::UdpDeviceCounters> counters;  // after the run, of a udp device
-  haptics::Stylus& active() { return *stylus; }
+  DeviceIo io() const { return owned.io(); }
 };
 
 std::uint16_t udp_port(const std::string& spec) {
@@ -165,7 +165,7 @@ Device make_device(const RunOptions& o, const ServoParams& params) {
   Device d;
   const ModelParams& m = params.model;
   if (!is_udp(o)) {
-    d.stylus = make_stylus(o.choices, params);
+    d.owned = make_stylus(o.choices, params);
     return d;
   }
   haptics::UdpDeviceParams up;
@@ -175,7 +175,7 @@ Device make_device(const RunOptions& o, const ServoParams& params) {
   try {
     auto udp = std::make_unique<haptics::UdpDevice>(up);
     d.udp = udp.get();
-    d.stylus = std::move(udp);
+    d.owned.stylus = std::move(udp);
   } catch (const std::exception& e) {
     throw InputError("", 0, "--stylus", e.what());
   }
@@ -222,14 +222,14 @@ RunStats play(const RunOptions& o, const RunSetup& setup, ServoState& state, Dev
                                std::to_string(d.udp->port()) + " within 10 s");
     }
   }
-  if (!o.realtime) return run_batch(setup.params, state, d.active(), limits, outputs);
+  if (!o.realtime) return run_batch(setup.params, state, d.io(), limits, outputs);
   haptics::UdpDevice* udp = d.udp;
   DeviceHooks hooks;
   if (udp != nullptr) {
     hooks.timed_out = [udp] { return udp->timed_out(); };
     hooks.hold_zero_force = [udp] { udp->hold_zero_force(); };
   }
-  RunStats stats = run_realtime(setup.params, state, d.active(), limits, outputs, hooks, rt);
+  RunStats stats = run_realtime(setup.params, state, d.io(), limits, outputs, hooks, rt);
   if (udp != nullptr) {
     udp->stop();
     d.counters = udp->counters();
@@ -240,9 +240,10 @@ RunStats play(const RunOptions& o, const RunSetup& setup, ServoState& state, Dev
 // every path the run reads, and every path it writes
 void check_paths(const RunOptions& o, const RunSetup& setup) {
   std::vector<NamedPath> inputs{{"--level", setup.level.source, PathKind::kFile}};
-  const std::string scripted = "scripted:";
-  if (o.choices.stylus.rfind(scripted, 0) == 0) {
-    inputs.push_back({"--stylus", o.choices.stylus.substr(scripted.size()), PathKind::kFile});
+  for (const std::string prefix : {"scripted:", "replay:"}) {
+    if (o.choices.stylus.rfind(prefix, 0) == 0) {
+      inputs.push_back({"--stylus", o.choices.stylus.substr(prefix.size()), PathKind::kFile});
+    }
   }
   if (!o.choices.config_path.empty()) {
     inputs.push_back({"--config", o.choices.config_path, PathKind::kFile});
@@ -344,8 +345,9 @@ void add_video_options(CLI::App& app, VideoChoices& v, std::string& size, std::s
 
 void add_run_options(CLI::App& run, RunOptions& o) {
   run.add_option("--stylus", o.choices.stylus,
-                 "what moves the HIP: scripted:PATH (a CSV script), simulated (a player) or "
-                 "udp:PORT (a device, with --realtime; docs/device-protocol.md)")
+                 "what moves the HIP: scripted:PATH (a CSV script), simulated (a player), "
+                 "replay:LOG (a recorded run's HIP, docs/stylus-scripts.md) or udp:PORT (a "
+                 "device, with --realtime; docs/device-protocol.md)")
       ->required()
       ->type_name("KIND");
   run.add_option("--persona", o.choices.persona,
@@ -443,7 +445,7 @@ int do_run(RunOptions& o) {
   // real device (or in real time), while a simulated hand in simulated time
   // would only run away from an unfelt spring during it (docs/realtime.md)
   const double ramp_s = o.realtime || device.udp != nullptr ? kStartRamp_s : 0.0;
-  setup.params.safety = haptics::make_force_safety_params(device.stylus->limits(), ramp_s,
+  setup.params.safety = haptics::make_force_safety_params(device.owned.stylus->limits(), ramp_s,
                                                           setup.params.model.negotiation.dt_s);
   Outputs out;
   open_outputs(o, setup, out);

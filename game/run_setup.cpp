@@ -4,6 +4,7 @@
 
 #include "game/config.h"
 #include "game/input_error.h"
+#include "game/replay_stylus.h"
 #include "game/stylus_script.h"
 #include "haptics/personas.h"
 #include "haptics/simulated_player.h"
@@ -52,43 +53,62 @@ RunSetup make_run_setup(const RunChoices& c, const ConfigOverrides& more) {
   return setup;
 }
 
-std::unique_ptr<haptics::Stylus> make_stylus(const RunChoices& c, const ServoParams& params) {
+namespace {
+
+std::unique_ptr<haptics::SimulatedPlayer> make_player(const RunChoices& c, const ModelParams& m) {
+  const auto persona = haptics::parse_persona(c.persona);
+  if (!persona) {
+    throw InputError(
+        "", 0, "--persona",
+        "expected novice, expert, dominant, submissive or unaware, got " + quote(c.persona));
+  }
+  // the simulated player moves its persona's own hand: a config's hand
+  // model would reach nothing, so it is refused (m_per_u, the device's
+  // mapping, does reach the player)
+  const haptics::HandParams d = default_params(m.version).hand;
+  const std::pair<const char*, bool> unused[] = {
+      {"hand.mass_kg", m.hand.mass_kg != d.mass_kg},
+      {"hand.damping_Ns_per_m", m.hand.damping_Ns_per_m != d.damping_Ns_per_m},
+      {"hand.stiffness_N_per_m", m.hand.stiffness_N_per_m != d.stiffness_N_per_m}};
+  for (const auto& [key, changed] : unused) {
+    if (changed) {
+      throw InputError(c.config_path, 0, key,
+                       "applies to a scripted force stylus: --stylus simulated moves its "
+                       "persona's own hand");
+    }
+  }
+  // the subject is drawn from the run's seed: one seed, one virtual subject
+  return std::make_unique<haptics::SimulatedPlayer>(haptics::draw_subject(*persona, c.seed),
+                                                    m.hand.m_per_u, m.negotiation.dt_s,
+                                                    m.board.ball_start_u);
+}
+
+}  // namespace
+
+OwnedStylus make_stylus(const RunChoices& c, const ServoParams& params) {
   const ModelParams& m = params.model;
+  OwnedStylus s;
   if (c.stylus == "simulated") {
-    const auto persona = haptics::parse_persona(c.persona);
-    if (!persona) {
-      throw InputError(
-          "", 0, "--persona",
-          "expected novice, expert, dominant, submissive or unaware, got " + quote(c.persona));
-    }
-    // the simulated player moves its persona's own hand: a config's hand
-    // model would reach nothing, so it is refused (m_per_u, the device's
-    // mapping, does reach the player)
-    const haptics::HandParams d = default_params(m.version).hand;
-    const std::pair<const char*, bool> unused[] = {
-        {"hand.mass_kg", m.hand.mass_kg != d.mass_kg},
-        {"hand.damping_Ns_per_m", m.hand.damping_Ns_per_m != d.damping_Ns_per_m},
-        {"hand.stiffness_N_per_m", m.hand.stiffness_N_per_m != d.stiffness_N_per_m}};
-    for (const auto& [key, changed] : unused) {
-      if (changed) {
-        throw InputError(c.config_path, 0, key,
-                         "applies to a scripted force stylus: --stylus simulated moves its "
-                         "persona's own hand");
-      }
-    }
-    // the subject is drawn from the run's seed: one seed, one virtual subject
-    return std::make_unique<haptics::SimulatedPlayer>(haptics::draw_subject(*persona, c.seed),
-                                                      m.hand.m_per_u, m.negotiation.dt_s,
-                                                      m.board.ball_start_u);
+    auto player = make_player(c, m);
+    s.onlooker = player.get();
+    s.stylus = std::move(player);
+    return s;
+  }
+  const std::string replay = "replay:";
+  if (c.stylus.rfind(replay, 0) == 0 && c.stylus.size() > replay.size()) {
+    s.stylus = std::make_unique<ReplayStylus>(c.stylus.substr(replay.size()), m.negotiation.dt_s);
+    return s;
   }
   const std::string prefix = "scripted:";
   if (c.stylus.rfind(prefix, 0) != 0 || c.stylus.size() == prefix.size()) {
-    throw InputError("", 0, "--stylus",
-                     "expected scripted:PATH, simulated or udp:PORT, got " + quote(c.stylus));
+    throw InputError(
+        "", 0, "--stylus",
+        "expected scripted:PATH, replay:LOG, simulated or udp:PORT, got " + quote(c.stylus));
   }
   haptics::StylusScript script = load_stylus_script(c.stylus.substr(prefix.size()));
-  return std::make_unique<haptics::ScriptedStylus>(std::move(script), m.hand, m.negotiation.dt_s,
-                                                   m.board.ball_start_u);
+  s.stylus = std::make_unique<haptics::ScriptedStylus>(std::move(script), m.hand,
+                                                       m.negotiation.dt_s, m.board.ball_start_u);
+  return s;
 }
 
 }  // namespace hb::game

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "game/condition.h"
+#include "game/device_io.h"
 #include "game/level.h"
 #include "game/servo.h"
 
@@ -19,7 +20,7 @@ struct RunChoices {
   std::optional<GameVersion> game;  // --game; else the level's
   std::string level_path;           // --level; else the game's default level
   std::string config_path;          // --config
-  std::string stylus;               // --stylus scripted:PATH
+  std::string stylus;               // --stylus scripted:PATH, replay:LOG or simulated
   std::uint64_t seed = 1;
   int trials = 0;                                       // 0: no trial limit
   std::string condition = "EC";                         // --condition NG|EC|RE|VHC
@@ -43,8 +44,16 @@ using ConfigOverrides = std::function<void(ModelParams&)>;
 // from the result, so every key reaches every use
 RunSetup make_run_setup(const RunChoices& choices, const ConfigOverrides& more = {});
 
-// the stylus named by `choices.stylus` (scripted:PATH or simulated); throws InputError
-std::unique_ptr<haptics::Stylus> make_stylus(const RunChoices& choices, const ServoParams& params);
+// a stylus the run owns, with the eyes of the simulated player (else none)
+struct OwnedStylus {
+  std::unique_ptr<haptics::Stylus> stylus;
+  haptics::Onlooker* onlooker = nullptr;
+  DeviceIo io() const noexcept { return {stylus.get(), onlooker}; }
+};
+
+// the stylus named by `choices.stylus` (scripted:PATH, replay:LOG or
+// simulated); throws InputError
+OwnedStylus make_stylus(const RunChoices& choices, const ServoParams& params);
 
 GameVersion parse_game(const std::string& name);
 

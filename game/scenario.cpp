@@ -384,7 +384,7 @@ int play(const Scenario& sc, std::FILE* out) {
   std::vector<json> events;
   int failed = 0;
   for (std::int64_t k = 0; k < sc.ticks; ++k) {
-    const TickOutput tick = servo_step(params, state, stylus);
+    const TickOutput tick = play_tick(params, state, {&stylus, nullptr});
     for (int e = 0; e < tick.event_count; ++e)
       events.push_back(event_json(tick.events[static_cast<std::size_t>(e)]));
     for (const StateExpectation& x : sc.states) {

@@ -127,6 +127,24 @@ void step_roles(const ServoParams& p, ServoState& st, bool calib, const Eigen::V
     r.cue_y_N = haptics::cue_step(p.condition.cues, st.cues, cue_state(ro)).cue_y_N;
 }
 
+// the start of tick state.tick, before the device is read: the rules' step
+// on the board as the last tick left it, the controller's goal, and the view
+// a player sees (thesis Figure 3.3: the game state the person reacts to)
+void begin_tick(const ServoParams& p, ServoState& st) noexcept {
+  TickStart& b = st.start;
+  b.sample = Sample{};
+  Sample& s = b.sample;
+  s.t_s = tick_time_s(st.tick, p.model.negotiation.dt_s);
+  const physics::BallState ball = st.board.ball();
+  s.ball_u = ball.position_u;
+  s.ball_velocity_u_per_s = ball.velocity_u_per_s;
+  b.rules = rules_step(p.rules, st.rules, st.board, s.t_s);
+  s.game = game_sample(p.rules, st.rules);
+  s.path_point_u = controller_goal(p, st, b.rules, ball.position_u);
+  s.roles.calibrating = calibrating(p, st);
+  update_game_view(p.rules, p.condition, st.rules, s, st.view);
+}
+
 }  // namespace
 
 ServoState::ServoState(const ServoParams& params)
@@ -134,7 +152,7 @@ ServoState::ServoState(const ServoParams& params)
       negotiation(haptics::initial_negotiation_state(params.model.board.ball_start_u)),
       roles(haptics::initial_role_state(params.condition.roles)),
       cues(haptics::initial_cue_state(params.condition.cues)) {
-  init_game_view(params, view);
+  init_game_view(params.model, params.rules, params.condition, view);
   // a constant policy's state (NG: S1, EC: S3), or the FSM's start in S1
   const haptics::RoleModel& rm = params.condition.roles;
   const haptics::RoleState first = rm.params.policy == haptics::PolicyKind::kConstant
@@ -143,32 +161,23 @@ ServoState::ServoState(const ServoParams& params)
   const haptics::StiffnessPair k = haptics::state_stiffness(rm, first, 0);
   stiffness = {Eigen::Vector2d::Constant(k.k_hn_N_per_u),
                Eigen::Vector2d::Constant(k.k_cn_N_per_u)};
+  begin_tick(params, *this);
 }
 
 TickOutput servo_step(const ServoParams& params, ServoState& state,
-                      haptics::Stylus& stylus) noexcept {
+                      const TickInput& input) noexcept {
   const ModelParams& m = params.model;
   TickOutput out;
   Sample& s = out.sample;
-  s.t_s = tick_time_s(state.tick, m.negotiation.dt_s);
-  const physics::BallState ball = state.board.ball();
-  s.ball_u = ball.position_u;
-  s.ball_velocity_u_per_s = ball.velocity_u_per_s;
-
-  const RulesOutput rules = rules_step(params.rules, state.rules, state.board, s.t_s);
-  copy_rule_events(params, state, rules, out, s.t_s);
-  s.game = game_sample(params.rules, state.rules);
-  s.path_point_u = controller_goal(params, state, rules, ball.position_u);
-  const bool calib = calibrating(params, state);
-  s.roles.calibrating = calib;  // the view needs it before step_roles
-  update_game_view(params, state, s, state.view);
-  stylus.observe(state.view);
-  s.hip_u = stylus.read_position_u(state.tick);
+  s = state.start.sample;
+  copy_rule_events(params, state, state.start.rules, out, s.t_s);
+  const bool calib = s.roles.calibrating;
+  s.hip_u = input.hip_u;
 
   haptics::NegotiationInput in;
   in.hip_u = s.hip_u;
-  in.ball_u = ball.position_u;
-  in.ball_velocity_u_per_s = ball.velocity_u_per_s;
+  in.ball_u = s.ball_u;
+  in.ball_velocity_u_per_s = s.ball_velocity_u_per_s;
   in.path_point_u = s.path_point_u;
   in.stiffness = tick_stiffness(params, state, calib);
   const haptics::NegotiationOutput f =
@@ -188,9 +197,9 @@ TickOutput servo_step(const ServoParams& params, ServoState& state,
   s.roles.f_out_N = {safe.force_N.x(), s.roles.cue_y_N, safe.force_N.z()};
 
   state.board.step(f.f_on_ball_N, m.negotiation.dt_s);
-  stylus.write_force_N(s.roles.f_out_N);
   ++state.tick;
   out.finished = all_trials_done(params.rules, state.rules);
+  begin_tick(params, state);
   return out;
 }
 

@@ -1,8 +1,10 @@
 #pragma once
-// The servo step: one fixed 1 ms tick of stylus -> game rules -> negotiation
-// -> physics, returning the tick's log sample and events. It owns no clock,
-// does no I/O and allocates nothing; the batch runner and the real-time
-// thread both call it.
+// The servo step: one fixed 1 ms tick of game rules -> negotiation -> roles
+// -> physics, a pure function of the const params, the state and the tick's
+// input (the HIP), returning the tick's log sample, events and the force for
+// the device. It owns no clock, does no I/O and allocates nothing; the batch,
+// real-time and scenario runners read the device before it and write the
+// force after it (game/batch_runner.h play_tick).
 
 #include <cmath>
 #include <cstdint>
@@ -10,8 +12,9 @@
 #include "game/condition.h"
 #include "game/model_params.h"
 #include "game/rules.h"
+#include "game/sample.h"
 #include "haptics/force_safety.h"
-#include "haptics/stylus.h"
+#include "haptics/game_view.h"
 
 namespace hb::game {
 
@@ -26,59 +29,27 @@ struct ServoParams {
       haptics::make_force_safety_params(haptics::DeviceLimits{}, 0.0);
 };
 
-// the roles' part of a sample (docs/log-format.md)
-struct RoleSample {
-  std::array<std::uint8_t, 2> state{1, 1};
-  Eigen::Vector2d tau_low_N{0.0, 0.0};
-  Eigen::Vector2d tau_high_N{0.0, 0.0};
-  Eigen::Vector2d fraction_below{0.0, 0.0};
-  Eigen::Vector2d fraction_above{0.0, 0.0};
-  double cue_y_N = 0.0;
-  // the force rendered to the device: -F_HIP in x and z after the force
-  // limit and the start ramp, the cue in y
-  Eigen::Vector3d f_out_N{0.0, 0.0, 0.0};
-  double icon_robot = 0.0;
-  double icon_human = 1.0;
-  // a calibration or practice game is being played
-  bool calibrating = false;
-};
-
-// the game's part of a sample
-struct GameSample {
-  int trial = 0;       // 1-based; 0 without a game
-  int target = -1;     // cylinder index of the current target
-  int collected = 0;   // targets done in this trial
-  int countdown = -1;  // counts left, -1 when not counting
-  int in_pit = -1;     // pit index, -1 when out
-  int faults = 0;      // in this trial
-  std::array<TargetState, kMaxTargets> targets{};
-};
-
-// the whole state at the start of a tick and the forces computed in it;
-// every field refers to the same instant t (docs/log-format.md)
-struct Sample {
-  double t_s = 0.0;
-  Eigen::Vector2d hip_u{0.0, 0.0};
-  Eigen::Vector2d nip_u{0.0, 0.0};
-  Eigen::Vector2d cip_u{0.0, 0.0};
-  Eigen::Vector2d ball_u{0.0, 0.0};
-  Eigen::Vector2d ball_velocity_u_per_s{0.0, 0.0};
-  Eigen::Vector2d f_hip_N{0.0, 0.0};
-  Eigen::Vector2d f_cip_N{0.0, 0.0};
-  Eigen::Vector2d f_ball_N{0.0, 0.0};
-  haptics::Stiffness stiffness;
-  Eigen::Vector2d tilt_rad{0.0, 0.0};
-  Eigen::Vector2d path_point_u{0.0, 0.0};
-  GameSample game;
-  RoleSample roles;
-};
-
 struct TickOutput {
   Sample sample;
   std::array<Event, kMaxEventsPerTick> events{};
   int event_count = 0;
   // every trial asked for is done: the run may end
   bool finished = false;
+};
+
+// what the device gives the step: the HIP as it was read at the start of the
+// tick. The hand's force reaches the step through it (F_H = K_HN (HIP - NIP),
+// thesis Figure 3.3): the thesis's devices measure positions, not forces
+struct TickInput {
+  Eigen::Vector2d hip_u{0.0, 0.0};
+};
+
+// the start of the tick about to be stepped, made at the end of the tick
+// before (and by the constructor for tick 0): the rules' step on the board as
+// that tick left it, and the sample's fields that do not depend on the HIP
+struct TickStart {
+  RulesOutput rules;
+  Sample sample;
 };
 
 struct ServoState {
@@ -98,11 +69,13 @@ struct ServoState {
   haptics::ForceCalibration calibration;
   int calibrations = 0;
   haptics::ForceSafetyState safety;
+  TickStart start;
+  // what a player sees at the start of this tick, before it moves the HIP
   haptics::GameView view;
 };
 
 TickOutput servo_step(const ServoParams& params, ServoState& state,
-                      haptics::Stylus& stylus) noexcept;
+                      const TickInput& input) noexcept;
 
 // the time of a tick, computed so that it prints exactly (k / 1000, not k * 0.001)
 inline double tick_time_s(std::int64_t tick, double dt_s) noexcept {

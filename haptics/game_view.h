@@ -71,4 +71,12 @@ struct GameView {
   bool roles_explained = false;
 };
 
+// a stylus that looks at the game before it moves: the simulated player. The
+// runners show it the view at the start of every tick, before reading the HIP
+class Onlooker {
+ public:
+  virtual ~Onlooker() = default;
+  virtual void observe(const GameView& view) noexcept = 0;
+};
+
 }  // namespace hb::haptics

@@ -108,7 +108,7 @@ Percept perceive(const PlayerParams& params, const GameView& view) noexcept;
 double pit_distance_u(const ViewPit& pit, const Eigen::Vector2d& p,
                       Eigen::Vector2d& out_dir) noexcept;
 
-class SimulatedPlayer final : public Stylus {
+class SimulatedPlayer final : public Stylus, public Onlooker {
  public:
   // m_per_u: the device mapping of the run (ModelParams::hand.m_per_u);
   // hip_start_u: where the hand starts (the ball's start)

@@ -1,12 +1,11 @@
 #pragma once
 // Anything that moves the HIP each tick and receives the rendered force: a
-// scripted stylus, the simulated player, a network device.
+// scripted stylus, the simulated player, a network device, a replayed log.
+// The runners call it around the servo step, which never sees it.
 
 #include <cstdint>
 
 #include <Eigen/Core>
-
-#include "haptics/game_view.h"
 
 namespace hb::haptics {
 
@@ -27,15 +26,18 @@ struct DeviceLimits {
 class Stylus {
  public:
   virtual ~Stylus() = default;
-  // the game as it is at the start of the tick, before read_position_u; a
-  // device or a script ignores it, the simulated player looks at it
-  virtual void observe(const GameView& view) noexcept { (void)view; }
   // the HIP position (x, z) in board units for servo tick `tick`; called
   // once per tick, in order, from the servo thread
   virtual Eigen::Vector2d read_position_u(std::int64_t tick) noexcept = 0;
   // the force rendered to the hand at the end of the tick: x and z in the
   // board plane, y vertical (the vibrotactile cues), in N
   virtual void write_force_N(const Eigen::Vector3d& force_N) noexcept = 0;
+  // whether there is a position for servo tick `tick`: a device and a script
+  // always have one (a script holds its last row); a replayed log ends
+  virtual bool has_input(std::int64_t tick) const noexcept {
+    (void)tick;
+    return true;
+  }
   virtual DeviceLimits limits() const noexcept { return {}; }
 };
 

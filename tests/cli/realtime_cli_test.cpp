@@ -152,6 +152,13 @@ TEST(RealtimeCli, NetworkDeviceDrivesTheHipAndItsSilenceEndsTheRun) {
   EXPECT_GT(udp["out_of_workspace"].get<int>(), 100) << udp.dump();
   EXPECT_EQ(udp["dropped"], udp["out_of_workspace"]) << udp.dump();
   EXPECT_GT(udp["received"].get<int>(), 3 * udp["out_of_workspace"].get<int>()) << udp.dump();
+  // the recorded HIP replayed with the same options gives the log back byte for
+  // byte, its end mark included: the replayed log ends where the device fell silent
+  const Result replay =
+      run_hapticboard("run --stylus replay:" + quoted(dir / "log.csv") +
+                      " --realtime --duration 30 --log " + quoted(dir / "replay.csv"));
+  EXPECT_EQ(replay.status, 1) << replay.err;
+  EXPECT_EQ(read_file(dir / "replay.csv"), log);
   std::filesystem::remove_all(dir);
 }
 

@@ -175,7 +175,7 @@ Played play(const KeyCase& k, const std::string& config) {
                                      : "scripted:" + in_source(k.stylus);
   c.seed = 5;
   Played p;
-  std::unique_ptr<haptics::Stylus> stylus;
+  OwnedStylus stylus;
   try {
     p.setup = make_run_setup(c, [&](ModelParams& m) { apply_config_text(config, "k.json", m); });
     stylus = make_stylus(c, p.setup.params);
@@ -188,7 +188,7 @@ Played play(const KeyCase& k, const std::string& config) {
   std::ostringstream log;
   char row[2048];
   for (int i = 0; i < k.ticks; ++i) {
-    const TickOutput out = servo_step(p.setup.params, state, *stylus);
+    const TickOutput out = play_tick(p.setup.params, state, stylus.io());
     log.write(row, static_cast<std::streamsize>(format_log_row(out.sample, row, sizeof row)));
     log << '\n';
   }

@@ -44,7 +44,7 @@ TEST(ModelBehaviour, UnderEqualControlTheBallFollowsThePath) {
   const Eigen::Vector2d corners[] = {{0, 0}, {25, 0}, {25, -25}, {-25, -25}};
   double worst_u = 0.0;
   for (int tick = 0; tick < 45000; ++tick) {
-    const Sample s = servo_step(sp, state, hand).sample;
+    const Sample s = play_tick(sp, state, {&hand, nullptr}).sample;
     double d = 1e9;
     for (int i = 0; i < 3; ++i)
       d = std::min(d, distance_to_segment(s.ball_u, corners[i], corners[i + 1]));
@@ -71,7 +71,7 @@ TEST(ModelBehaviour, ForcesFeltStayWithinTheDeviceRangeInOrdinaryPlay) {
                                    {9.0, {-2.0, 0.0}},
                                    {10.0, {0.0, 0.0}}}},
                                  p.hand, p.negotiation.dt_s, {0, 0});
-    const RunStats stats = run_batch(sp, state, hand, {20000, false}, {});
+    const RunStats stats = run_batch(sp, state, {&hand, nullptr}, {20000, false}, {});
     EXPECT_LE(stats.max_render_force_N, 4.0) << to_string(v);
     EXPECT_GT(stats.max_render_force_N, 0.5) << to_string(v);  // they are felt
   }
@@ -89,7 +89,7 @@ double crossing_time_s(GameVersion v) {
   haptics::ScriptedStylus hand({haptics::ScriptMode::kForce, {{0.0, {2.0, 0.0}}}}, p.hand,
                                p.negotiation.dt_s, p.board.ball_start_u);
   for (int tick = 0; tick < 120000; ++tick) {
-    const Sample s = servo_step(sp, state, hand).sample;
+    const Sample s = play_tick(sp, state, {&hand, nullptr}).sample;
     if (s.ball_u.x() >= -start) return s.t_s;
   }
   return 1e9;
@@ -108,7 +108,7 @@ TEST(ModelBehaviour, RelaxedHandConvergesToNip) {
   ServoState state(sp);
   auto hand = relaxed_hand(p, {12.0, -6.0});
   Sample s;
-  for (int tick = 0; tick < 10000; ++tick) s = servo_step(sp, state, hand).sample;
+  for (int tick = 0; tick < 10000; ++tick) s = play_tick(sp, state, {&hand, nullptr}).sample;
   EXPECT_LT((s.hip_u - s.nip_u).norm(), 0.05);
 }
 
@@ -119,7 +119,7 @@ TEST(ModelBehaviour, TiltExplainsTheBallsAccelerationInTheOpen) {
   ServoState state(sp);
   auto hand = relaxed_hand(p);
   for (int tick = 0; tick < 3000; ++tick) {
-    const Sample s = servo_step(sp, state, hand).sample;
+    const Sample s = play_tick(sp, state, {&hand, nullptr}).sample;
     if (tick < 100 || std::abs(s.tilt_rad.y()) >= p.tilt.max_tilt_rad) continue;
     // m a + d v is the force gravity must give along the tilted board
     const physics::BallState& b = state.board.ball();

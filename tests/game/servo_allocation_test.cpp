@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cstdlib>
 
+#include "game/device_io.h"
 #include "game/run_setup.h"
 #include "game/servo.h"
 
@@ -64,10 +65,10 @@ long allocations_in_play(GameVersion game, const char* condition, const char* pe
   const RunSetup setup = make_run_setup(c);
   const auto stylus = make_stylus(c, setup.params);
   ServoState state(setup.params);
-  for (int i = 0; i < kWarmUpTicks; ++i) servo_step(setup.params, state, *stylus);
+  for (int i = 0; i < kWarmUpTicks; ++i) play_tick(setup.params, state, stylus.io());
   g_allocations = 0;
   g_counting = true;
-  for (int i = 0; i < kCountedTicks; ++i) servo_step(setup.params, state, *stylus);
+  for (int i = 0; i < kCountedTicks; ++i) play_tick(setup.params, state, stylus.io());
   g_counting = false;
   return g_allocations.load();
 }

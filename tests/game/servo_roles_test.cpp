@@ -30,7 +30,7 @@ std::vector<TickOutput> play(const RunSetup& setup, int ticks) {
   haptics::ScriptedStylus stylus(push_script(), m.hand, m.negotiation.dt_s, m.board.ball_start_u);
   ServoState state(setup.params);
   std::vector<TickOutput> out;
-  for (int i = 0; i < ticks; ++i) out.push_back(servo_step(setup.params, state, stylus));
+  for (int i = 0; i < ticks; ++i) out.push_back(play_tick(setup.params, state, {&stylus, nullptr}));
   return out;
 }
 
@@ -121,7 +121,7 @@ PracticeRun play_practice(std::optional<std::pair<double, double>> th) {
   PracticeRun r;
   std::int64_t after = -1;
   for (std::int64_t i = 0; i < 600000 && after != 0; ++i) {
-    const TickOutput out = servo_step(setup.params, state, *stylus);
+    const TickOutput out = play_tick(setup.params, state, stylus.io());
     for (int e = 0; e < out.event_count; ++e) {
       const Event& ev = out.events[static_cast<std::size_t>(e)];
       if (ev.type == EventType::kCalibration) r.calibrations.push_back(ev);

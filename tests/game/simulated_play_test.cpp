@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "game/device_io.h"
 #include "game/run_setup.h"
 #include "game/servo.h"
 #include "haptics/simulated_player.h"
@@ -76,7 +77,7 @@ PlayResult play(haptics::Persona persona, GameVersion game, const char* conditio
   const auto max_ticks = static_cast<std::int64_t>(limit_s / p.model.negotiation.dt_s);
   PlayResult r;
   for (std::int64_t t = 0; t < max_ticks && !r.finished; ++t) {
-    const TickOutput out = servo_step(p, state, player);
+    const TickOutput out = play_tick(p, state, {&player, &player});
     for (int i = 0; i < out.event_count; ++i)
       count_event(out.events[static_cast<std::size_t>(i)], r);
     r.max_force_N = std::max(r.max_force_N, out.sample.roles.f_out_N.norm());

@@ -107,7 +107,7 @@ class Scanner {
   std::string string_token() {
     if (peek() != '"') throw NotJson{};
     const std::size_t from = i_++;
-    while (i_ < t_.size() && t_[i_] != '"') i_ += t_[i_] == '\\' ? 2 : 1;
+    while (i_ < t_.size() && t_[i_] != '"') i_ += t_[i_] == '\\' ? std::size_t{2} : std::size_t{1};
     if (i_ >= t_.size()) throw NotJson{};
     ++i_;
     return t_.substr(from, i_ - from);

@@ -121,9 +121,9 @@ namespace {
 // "0-2,5": the format of /proc/PID/status Cpus_allowed_list and taskset -c
 std::string cpu_list(const cpu_set_t& set) {
   std::string s;
-  for (int cpu = 0; cpu < CPU_SETSIZE; ++cpu) {
+  for (std::size_t cpu = 0; cpu < CPU_SETSIZE; ++cpu) {
     if (!CPU_ISSET(cpu, &set)) continue;
-    int last = cpu;
+    std::size_t last = cpu;
     while (last + 1 < CPU_SETSIZE && CPU_ISSET(last + 1, &set)) ++last;
     if (!s.empty()) s += ',';
     s += std::to_string(cpu);
@@ -141,11 +141,11 @@ AffinityGranted keep_off_cpu(int cpu, const char* who) {
   cpu_set_t set;
   CPU_ZERO(&set);
   int rc = pthread_getaffinity_np(pthread_self(), sizeof(set), &set);
-  const bool narrow =
-      rc == 0 && cpu >= 0 && cpu < CPU_SETSIZE && CPU_ISSET(cpu, &set) && CPU_COUNT(&set) > 1;
+  const bool narrow = rc == 0 && cpu >= 0 && cpu < CPU_SETSIZE &&
+                      CPU_ISSET(static_cast<std::size_t>(cpu), &set) && CPU_COUNT(&set) > 1;
   if (narrow) {
     cpu_set_t others = set;
-    CPU_CLR(cpu, &others);
+    CPU_CLR(static_cast<std::size_t>(cpu), &others);
     rc = pthread_setaffinity_np(pthread_self(), sizeof(others), &others);
     if (rc == 0) {
       g.narrowed = true;
@@ -165,6 +165,7 @@ ThreadsMoved move_threads_off_cpu(int cpu, const char* who) {
   ThreadsMoved m;
   cpu = resolve_cpu(cpu);
   if (cpu < 0 || cpu >= CPU_SETSIZE) return m;
+  const auto cpu_index = static_cast<std::size_t>(cpu);
   DIR* tasks = opendir("/proc/self/task");
   if (tasks == nullptr) {
     m.warning = std::string("hapticboard: ") + who + ": not granted: moving threads off cpu " +
@@ -179,8 +180,8 @@ ThreadsMoved move_threads_off_cpu(int cpu, const char* who) {
     CPU_ZERO(&set);
     // a thread that ended meanwhile (ESRCH) needs nothing
     if (sched_getaffinity(tid, sizeof(set), &set) != 0) continue;
-    if (!CPU_ISSET(cpu, &set) || CPU_COUNT(&set) < 2) continue;
-    CPU_CLR(cpu, &set);
+    if (!CPU_ISSET(cpu_index, &set) || CPU_COUNT(&set) < 2) continue;
+    CPU_CLR(cpu_index, &set);
     if (sched_setaffinity(tid, sizeof(set), &set) == 0) {
       ++m.moved;
     } else if (errno != ESRCH && m.warning.empty()) {

@@ -1,12 +1,10 @@
 #include "render/frame_queue.h"
 
-#include <chrono>
-
-#include "render/frame_sink.h"
-
 #include <algorithm>
 #include <cassert>
 #include <chrono>
+
+#include "render/frame_sink.h"
 
 namespace hb::render {
 

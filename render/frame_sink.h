@@ -6,9 +6,12 @@
 #include <cstdint>
 
 #include "render/frame.h"
-#include "render/frame_queue.h"
 
 namespace hb::render {
+
+// only named by reference below; frame_queue.cpp defines the helpers and
+// includes this header, so including frame_queue.h here made the two a loop
+class FrameQueue;
 
 struct SinkStats {
   std::int64_t frames = 0;

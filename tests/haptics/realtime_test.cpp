@@ -84,8 +84,10 @@ std::int64_t grid_offset(const std::vector<std::int64_t>& starts, std::size_t fr
   for (std::size_t i = from; i < to; ++i) {
     offsets.push_back(starts[i] - static_cast<std::int64_t>(i) * period_ns);
   }
-  std::nth_element(offsets.begin(), offsets.begin() + offsets.size() / 2, offsets.end());
-  return offsets[offsets.size() / 2];
+  const std::size_t mid = offsets.size() / 2;
+  std::nth_element(offsets.begin(), offsets.begin() + static_cast<std::ptrdiff_t>(mid),
+                   offsets.end());
+  return offsets[mid];
 }
 
 RealtimeParams test_params(std::int64_t ticks) {
@@ -271,7 +273,7 @@ cpu_set_t affinity_of_this_thread() {
 
 int highest_cpu(const cpu_set_t& set) {
   for (int cpu = CPU_SETSIZE - 1; cpu >= 0; --cpu)
-    if (CPU_ISSET(cpu, &set)) return cpu;
+    if (CPU_ISSET(static_cast<std::size_t>(cpu), &set)) return cpu;
   return -1;
 }
 
@@ -298,7 +300,7 @@ TEST(KeepOffCpu, LeavesEveryOtherCoreToTheThreadItsThreadsAndItsChildren) {
   t.join();
   EXPECT_TRUE(g.narrowed);
   EXPECT_TRUE(g.warning.empty()) << g.warning;
-  EXPECT_FALSE(CPU_ISSET(servo, &after));
+  EXPECT_FALSE(CPU_ISSET(static_cast<std::size_t>(servo), &after));
   EXPECT_GE(CPU_COUNT(&after), 1);
   EXPECT_TRUE(CPU_EQUAL(&after, &inherited));
   // the list is the kernel's own format
@@ -329,8 +331,8 @@ TEST(KeepOffCpu, MovesThreadsThatChoseTheirOwnCores) {
   stray.join();
   EXPECT_TRUE(m.warning.empty()) << m.warning;
   EXPECT_GE(m.moved, 1);
-  EXPECT_TRUE(CPU_ISSET(servo, &before));
-  EXPECT_FALSE(CPU_ISSET(servo, &after));
+  EXPECT_TRUE(CPU_ISSET(static_cast<std::size_t>(servo), &before));
+  EXPECT_FALSE(CPU_ISSET(static_cast<std::size_t>(servo), &after));
   EXPECT_EQ(CPU_COUNT(&after), CPU_COUNT(&mine) - 1);
   // the calling thread is left alone
   const cpu_set_t caller = affinity_of_this_thread();
@@ -345,7 +347,7 @@ TEST(KeepOffCpu, ChangesNothingWhenThatCoreIsTheOnlyOne) {
     only = highest_cpu(affinity_of_this_thread());
     cpu_set_t one;
     CPU_ZERO(&one);
-    CPU_SET(only, &one);
+    CPU_SET(static_cast<std::size_t>(only), &one);
     ASSERT_EQ(pthread_setaffinity_np(pthread_self(), sizeof(one), &one), 0);
     g = keep_off_cpu(only, "hb-test");
     after = affinity_of_this_thread();
@@ -355,7 +357,7 @@ TEST(KeepOffCpu, ChangesNothingWhenThatCoreIsTheOnlyOne) {
   EXPECT_TRUE(g.warning.empty()) << g.warning;
   EXPECT_EQ(g.cpus, std::to_string(only));
   EXPECT_EQ(CPU_COUNT(&after), 1);
-  EXPECT_TRUE(CPU_ISSET(only, &after));
+  EXPECT_TRUE(CPU_ISSET(static_cast<std::size_t>(only), &after));
 }
 
 WatchdogParams test_watchdog() {

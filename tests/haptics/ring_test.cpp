@@ -161,7 +161,7 @@ TEST(TripleBuffer, NeverTearsAndNeverGoesBackInTime) {
     const bool finished = done.load(std::memory_order_acquire);
     if (buffer.update()) ++fresh;
     const Snapshot& s = buffer.front();
-    torn += s.consistent() ? 0 : 1;
+    torn += s.consistent() ? 0u : 1u;
     backwards += s.sequence < last ? 1 : 0;
     last = s.sequence;
     if (finished && !buffer.update()) break;

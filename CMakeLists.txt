@@ -31,10 +31,35 @@ target_compile_options(hb_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -
 # rounding (an FMA): contraction off for every target of ours (docs/model.md)
 add_compile_options(-ffp-contract=off)
 
+# The house (docs/architecture.md): one library per room, and each room's
+# headers reachable only through an include folder of its own in the build
+# tree, so that a file can include only the rooms its target links. A room
+# whose folder holds sub-rooms (game/) links its headers one by one, so that
+# game/app/ and game/player/ stay out of its folder. tests/arrows proves it.
+function(hb_room target folder)
+  cmake_parse_arguments(R "HEADER_BY_HEADER" "" "" ${ARGN})
+  set(root ${PROJECT_BINARY_DIR}/rooms/${target})
+  if(R_HEADER_BY_HEADER)
+    file(MAKE_DIRECTORY ${root}/${folder})
+    file(GLOB headers CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/${folder}
+         ${PROJECT_SOURCE_DIR}/${folder}/*.h)
+    foreach(h ${headers})
+      file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${folder}/${h} ${root}/${folder}/${h} SYMBOLIC)
+    endforeach()
+  else()
+    get_filename_component(parent ${root}/${folder} DIRECTORY)
+    file(MAKE_DIRECTORY ${parent})
+    file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${folder} ${root}/${folder} SYMBOLIC)
+  endif()
+  target_include_directories(${target} PUBLIC ${root})
+endfunction()
+
 add_subdirectory(physics)
 add_subdirectory(haptics)
 add_subdirectory(render)
+add_subdirectory(game/player)
 add_subdirectory(game)
+add_subdirectory(game/app)
 
 if(HB_BUILD_TESTS)
   enable_testing()

@@ -9,14 +9,16 @@
 
 #include <benchmark/benchmark.h>
 
-#include "game/device_io.h"
-#include "game/run_setup.h"
+#include "game/app/device_io.h"
+#include "game/app/run_setup.h"
+#include "game/player/simulated_player.h"
 #include "game/servo.h"
 #include "haptics/path_planner.h"
-#include "haptics/simulated_player.h"
 
 namespace hb::game {
 namespace {
+
+using namespace hb::game::app;
 
 // Arg 0: the modified game (pits, via points); 1: the original game, whose
 // cylinders the player routes round (the route re-planned at each target)
@@ -28,27 +30,27 @@ RunSetup game_under_re(const benchmark::State& bench) {
   return make_run_setup(c);
 }
 
-haptics::SimulatedPlayer make_player(const ServoParams& p) {
-  return haptics::SimulatedPlayer(haptics::draw_subject(haptics::Persona::kExpert, 1),
-                                  p.model.hand.m_per_u, p.model.negotiation.dt_s,
-                                  p.model.board.ball_start_u);
+player::SimulatedPlayer make_player(const ServoParams& p) {
+  return player::SimulatedPlayer(player::draw_subject(player::Persona::kExpert, 1),
+                                 p.model.hand.m_per_u, p.model.negotiation.dt_s,
+                                 p.model.board.ball_start_u);
 }
 
 // the player alone, fed the views of a live game recorded beforehand
 void BM_PlayerTick(benchmark::State& bench) {
   const RunSetup setup = game_under_re(bench);
   ServoState state(setup.params);
-  haptics::SimulatedPlayer driver = make_player(setup.params);
+  player::SimulatedPlayer driver = make_player(setup.params);
   // 8192 ticks of real play give the views and forces the player sees
   constexpr int kTicks = 8192;
-  static haptics::GameView views[kTicks];
+  static player::GameView views[kTicks];
   static Eigen::Vector3d forces[kTicks];
   for (int t = 0; t < kTicks; ++t) {
     const TickOutput out = play_tick(setup.params, state, {&driver, &driver});
     views[t] = state.view;
     forces[t] = out.sample.roles.f_out_N;
   }
-  haptics::SimulatedPlayer player = make_player(setup.params);
+  player::SimulatedPlayer player = make_player(setup.params);
   std::int64_t tick = 0;
   for (auto _ : bench) {
     const auto i = static_cast<std::size_t>(tick & (kTicks - 1));
@@ -63,7 +65,7 @@ void BM_PlayerTick(benchmark::State& bench) {
 void BM_ServoTickWithPlayer(benchmark::State& bench) {
   const RunSetup setup = game_under_re(bench);
   ServoState state(setup.params);
-  haptics::SimulatedPlayer player = make_player(setup.params);
+  player::SimulatedPlayer player = make_player(setup.params);
   for (auto _ : bench) benchmark::DoNotOptimize(play_tick(setup.params, state, {&player, &player}));
 }
 
@@ -77,7 +79,7 @@ void BM_RoutePlan(benchmark::State& bench) {
     return c;
   }());
   const ServoState state(setup.params);
-  const haptics::GameView& v = state.view;
+  const player::GameView& v = state.view;
   haptics::PathPlanner planner;
   int goal = 0;
   for (auto _ : bench) {

@@ -26,7 +26,7 @@
 #include <thread>
 #include <vector>
 
-#include "game/device_io.h"
+#include "game/app/device_io.h"
 #include "game/servo.h"
 #include "haptics/realtime_loop.h"
 #include "haptics/spsc_ring.h"
@@ -177,7 +177,7 @@ int main(int argc, char** argv) {
   const bool empty_tick = o.tick == "empty";
   const auto granted = loop.start([&](std::int64_t) {
     if (empty_tick) return true;
-    const hb::game::TickOutput out = hb::game::play_tick(params, state, {&stylus, nullptr});
+    const hb::game::TickOutput out = hb::game::app::play_tick(params, state, {&stylus, nullptr});
     log_ring.push_or_drop(out.sample);
     snapshot.write(out.sample);
     return true;

@@ -9,12 +9,18 @@
 
 #include <benchmark/benchmark.h>
 
+#include "game/role_tables.h"
 #include "haptics/cues.h"
 #include "haptics/negotiation.h"
 #include "haptics/role_exchange.h"
 
 namespace hb::haptics {
 namespace {
+
+// the thesis's tables per game and condition are the game's (game/role_tables.h)
+using game::GuidanceCondition;
+using game::role_params;
+using GameVariant = game::GameVersion;
 
 // 8192 ticks (a power of two, to index by mask): 2 s low, 2 s high, ...
 constexpr int kProfileTicks = 8192;

@@ -7,12 +7,14 @@
 #include <filesystem>
 #include <numbers>
 
-#include "game/batch_runner.h"
-#include "game/run_setup.h"
+#include "game/app/batch_runner.h"
+#include "game/app/run_setup.h"
 #include "haptics/scripted_stylus.h"
 
 namespace hb::game {
 namespace {
+
+using namespace hb::game::app;
 
 // a hand that circles the board for 10 minutes, in position mode
 haptics::StylusScript circling_hand() {

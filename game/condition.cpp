@@ -7,8 +7,6 @@
 namespace hb::game {
 namespace {
 
-using haptics::GuidanceCondition;
-
 // thesis L312: a calibration game before each block of 5 games
 constexpr int kGamesPerBlock = 5;
 
@@ -18,16 +16,16 @@ haptics::Stiffness stiffness_of(const haptics::StiffnessPair& p) {
 
 // VHC on the original game was not run in the thesis; it is RE of
 // experiment I with the cues of experiment II (docs/conditions.md)
-haptics::RoleParams role_params_for(haptics::GameVariant v, GuidanceCondition c) {
-  if (v == haptics::GameVariant::kOriginal && c == GuidanceCondition::kVisuoHapticCues) {
-    return haptics::role_params(v, GuidanceCondition::kRoleExchange);
+haptics::RoleParams role_params_for(GameVersion v, GuidanceCondition c) {
+  if (v == GameVersion::kOriginal && c == GuidanceCondition::kVisuoHapticCues) {
+    return role_params(v, GuidanceCondition::kRoleExchange);
   }
-  return haptics::role_params(v, c);
+  return role_params(v, c);
 }
 
 }  // namespace
 
-haptics::GuidanceCondition parse_condition(const std::string& name) {
+GuidanceCondition parse_condition(const std::string& name) {
   if (name == "NG") return GuidanceCondition::kNoGuidance;
   if (name == "EC") return GuidanceCondition::kEqualControl;
   if (name == "RE") return GuidanceCondition::kRoleExchange;
@@ -47,11 +45,6 @@ const char* to_string(GuidanceCondition c) noexcept {
       return "VHC";
   }
   return "";
-}
-
-haptics::GameVariant variant_of(GameVersion v) noexcept {
-  return v == GameVersion::kOriginal ? haptics::GameVariant::kOriginal
-                                     : haptics::GameVariant::kModified;
 }
 
 void check_stiffness_override(const ModelParams& model, GuidanceCondition condition,
@@ -76,11 +69,11 @@ void check_stiffness_override(const ModelParams& model, GuidanceCondition condit
 }
 
 ConditionParams make_condition(const ConditionChoices& ch, const ModelParams& model) {
-  const haptics::GameVariant v = variant_of(model.version);
+  const GameVersion v = model.version;
   ConditionParams c;
   c.condition = ch.condition;
   haptics::RoleParams rp = role_params_for(v, ch.condition);
-  c.no_guidance = stiffness_of(haptics::role_params(v, GuidanceCondition::kNoGuidance).human_end);
+  c.no_guidance = stiffness_of(role_params(v, GuidanceCondition::kNoGuidance).human_end);
   const bool exchanges = rp.policy == haptics::PolicyKind::kFsm;
   check_stiffness_override(model, ch.condition, "");
   // NG and EC hold one stiffness: both ends of the constant policy
@@ -101,8 +94,8 @@ ConditionParams make_condition(const ConditionChoices& ch, const ModelParams& mo
     haptics::fix_thresholds(rp, ch.thresholds->first, ch.thresholds->second);
   }
   c.block_games =
-      exchanges && !ch.thresholds && v == haptics::GameVariant::kOriginal ? kGamesPerBlock + 1 : 0;
-  c.practice_first = ch.practice && v == haptics::GameVariant::kModified;
+      exchanges && !ch.thresholds && v == GameVersion::kOriginal ? kGamesPerBlock + 1 : 0;
+  c.practice_first = ch.practice && v == GameVersion::kModified;
   c.calibrates = !ch.thresholds;
   haptics::CueParams cp;
   cp.seed = ch.seed ^ 0x637565ull;  // "cue": the tremor has its own stream

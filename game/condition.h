@@ -7,13 +7,14 @@
 #include <string>
 
 #include "game/model_params.h"
+#include "game/role_tables.h"
 #include "haptics/cues.h"
 #include "haptics/role_exchange.h"
 
 namespace hb::game {
 
 struct ConditionChoices {
-  haptics::GuidanceCondition condition = haptics::GuidanceCondition::kEqualControl;
+  GuidanceCondition condition = GuidanceCondition::kEqualControl;
   // --thresholds LOW,HIGH (N): fixed for the run, no calibration
   std::optional<std::pair<double, double>> thresholds;
   // --practice: one no-guidance game first (modified; seeds the thresholds)
@@ -22,11 +23,11 @@ struct ConditionChoices {
 };
 
 struct ConditionParams {
-  haptics::GuidanceCondition condition = haptics::GuidanceCondition::kEqualControl;
+  GuidanceCondition condition = GuidanceCondition::kEqualControl;
   // default: the constant policy of equal control, whose stiffness is the
   // model's (so a bare ServoParams behaves as the foundation did)
-  haptics::RoleModel roles = haptics::compile_role_model(haptics::role_params(
-      haptics::GameVariant::kModified, haptics::GuidanceCondition::kEqualControl));
+  haptics::RoleModel roles = haptics::compile_role_model(
+      role_params(GameVersion::kModified, GuidanceCondition::kEqualControl));
   haptics::CueModel cues = haptics::compile_cue_model(haptics::CueParams{});
   bool cues_on = false;
   // experiment I: a calibration game under NG opens every block of this many
@@ -42,9 +43,8 @@ struct ConditionParams {
   haptics::Stiffness no_guidance;
 };
 
-haptics::GuidanceCondition parse_condition(const std::string& name);
-const char* to_string(haptics::GuidanceCondition c) noexcept;
-haptics::GameVariant variant_of(GameVersion v) noexcept;
+GuidanceCondition parse_condition(const std::string& name);
+const char* to_string(GuidanceCondition c) noexcept;
 
 // the condition's policy, cues and schedule, built after the config is
 // applied: the role model is the one home of K_HN and K_CN, and under NG and
@@ -56,7 +56,7 @@ ConditionParams make_condition(const ConditionChoices& choices, const ModelParam
 // under RE and VHC (whose role tables set the stiffness) or with x != z it is
 // refused: InputError naming `source` and the key (after `prefix`, "config."
 // in a scenario)
-void check_stiffness_override(const ModelParams& model, haptics::GuidanceCondition condition,
+void check_stiffness_override(const ModelParams& model, GuidanceCondition condition,
                               const std::string& source, const std::string& prefix = "");
 
 // how many games a run of `trials` trials plays, calibration and practice included

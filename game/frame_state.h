@@ -9,7 +9,7 @@
 
 #include <Eigen/Core>
 
-#include "game/servo.h"
+#include "game/sample.h"
 
 namespace hb::game {
 
@@ -38,9 +38,5 @@ FrameState frame_state_of(const Sample& s) noexcept;
 
 // the bitmask of the targets that are done (the log's done_mask column)
 std::uint32_t done_mask_of(const GameSample& g) noexcept;
-
-// reads a log written by --log back into frame states, one per row;
-// throws InputError naming the file, the line and the column
-std::vector<FrameState> read_frame_states(const std::string& log_path);
 
 }  // namespace hb::game

@@ -30,7 +30,7 @@ constexpr int kPlacementAttempts = 2000;
 constexpr int kSetAttempts = 500;
 
 // every solid cylinder of a level is one obstacle of the player's view
-static_assert(kMaxTargets <= haptics::kViewMaxObstacles);
+static_assert(kMaxTargets <= player::kViewMaxObstacles);
 
 std::string describe(double v) {
   std::ostringstream s;
@@ -90,7 +90,7 @@ void read_cylinders(const JsonInput& in, const json& list, Level& level) {
 // squeezing by the others with a hair (0.1 u) to spare (a sensor cylinder of
 // the modified game is no obstacle)
 bool all_reachable(const Level& level) {
-  std::array<haptics::ViewObstacle, haptics::kViewMaxObstacles> solid{};
+  std::array<player::ViewObstacle, player::kViewMaxObstacles> solid{};
   const std::size_t n = solid_obstacles(level.cylinders, solid);
   haptics::PathPlanner planner;
   for (std::size_t goal = 0; goal < n; ++goal) {
@@ -478,7 +478,7 @@ Level parse_level(const std::string& text, const std::string& path, std::uint64_
 }
 
 std::size_t solid_obstacles(const std::vector<physics::Cylinder>& cylinders,
-                            std::array<haptics::ViewObstacle, haptics::kViewMaxObstacles>& out) {
+                            std::array<player::ViewObstacle, player::kViewMaxObstacles>& out) {
   std::size_t n = 0;
   for (const physics::Cylinder& c : cylinders) {
     if (c.sensor || n == out.size()) continue;

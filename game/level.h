@@ -10,14 +10,14 @@
 
 #include "game/assets_dir.h"
 #include "game/model_params.h"
-#include "haptics/game_view.h"
+#include "game/player/game_view.h"
 
 namespace hb::game {
 
 // the most pits of a level and corners of a pit: what the player's view
 // can describe (game/player_view.cpp copies them), so none is ever cut
-inline constexpr int kMaxPits = haptics::kViewMaxPits;
-inline constexpr int kMaxPitCorners = haptics::kViewMaxPitCorners;
+inline constexpr int kMaxPits = player::kViewMaxPits;
+inline constexpr int kMaxPitCorners = player::kViewMaxPitCorners;
 
 struct Pit {
   // a convex polygon of 3..kMaxPitCorners corners in the board plane
@@ -62,7 +62,6 @@ Level parse_level(const std::string& text, const std::string& path, std::uint64_
 // assets/levels/<original|modified>.json
 std::string default_level_path(GameVersion version);
 
-
 // the target order of trial `trial` (0-based): docs/levels.md "Target order"
 std::vector<int> trial_order(const Level& level, int trial, std::uint64_t seed);
 
@@ -79,6 +78,6 @@ void take_board(const physics::BoardParams& board, Level& level);
 // view (a sensor cylinder is none), in order, at most kViewMaxObstacles;
 // returns how many
 std::size_t solid_obstacles(const std::vector<physics::Cylinder>& cylinders,
-                            std::array<haptics::ViewObstacle, haptics::kViewMaxObstacles>& out);
+                            std::array<player::ViewObstacle, player::kViewMaxObstacles>& out);
 
 }  // namespace hb::game

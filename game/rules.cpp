@@ -200,7 +200,7 @@ Eigen::Vector2d routed_path(const RulesParams& p, RulesState& s, const Eigen::Ve
   const int target = current_target(p, s);
   if (s.routed_target != target) {
     // the original game's targets are all solid, so their indices stay the goal's
-    std::array<haptics::ViewObstacle, haptics::kViewMaxObstacles> solid{};
+    std::array<player::ViewObstacle, player::kViewMaxObstacles> solid{};
     const std::size_t n = solid_obstacles(p.targets, solid);
     s.route.plan_from({p.board_half_u, p.ball_radius_u, std::span(solid.data(), n), target}, ball);
     s.routed_target = target;

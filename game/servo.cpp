@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "game/player_view.h"
+#include "game/view_builder.h"
 
 namespace hb::game {
 namespace {

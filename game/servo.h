@@ -11,10 +11,10 @@
 
 #include "game/condition.h"
 #include "game/model_params.h"
+#include "game/player/game_view.h"
 #include "game/rules.h"
 #include "game/sample.h"
 #include "haptics/force_safety.h"
-#include "haptics/game_view.h"
 
 namespace hb::game {
 
@@ -71,7 +71,7 @@ struct ServoState {
   haptics::ForceSafetyState safety;
   TickStart start;
   // what a player sees at the start of this tick, before it moves the HIP
-  haptics::GameView view;
+  player::GameView view;
 };
 
 TickOutput servo_step(const ServoParams& params, ServoState& state,

@@ -84,9 +84,4 @@ CueState initial_cue_state(const CueModel& m) noexcept;
 // one servo tick for the role state of this tick (role_step's state[0])
 CueOutput cue_step(const CueModel& m, CueState& s, RoleState state) noexcept;
 
-// VHC is the only condition with cues (thesis L527)
-inline bool condition_has_cues(GuidanceCondition c) noexcept {
-  return c == GuidanceCondition::kVisuoHapticCues;
-}
-
 }  // namespace hb::haptics

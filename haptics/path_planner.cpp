@@ -37,7 +37,7 @@ Eigen::Vector2d PathPlanner::centre_of(int cell) const noexcept {
 // whether a ball centred at p overlaps a cylinder (others with extra_u room)
 bool PathPlanner::blocked_at(const Eigen::Vector2d& p, double extra_u) const noexcept {
   for (int i = 0; i < obstacle_count_; ++i) {
-    const ViewObstacle& o = obstacles_[static_cast<std::size_t>(i)];
+    const Obstacle& o = obstacles_[static_cast<std::size_t>(i)];
     const double room = o.radius_u + ball_radius_u_ + (i == goal_ ? 0.0 : extra_u);
     if ((p - o.centre_u).squaredNorm() < room * room) return true;
   }
@@ -49,7 +49,7 @@ bool PathPlanner::blocked_at(const Eigen::Vector2d& p, double extra_u) const noe
 bool PathPlanner::clear_line(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const noexcept {
   for (int i = 0; i < obstacle_count_; ++i) {
     if (i == goal_) continue;
-    const ViewObstacle& o = obstacles_[static_cast<std::size_t>(i)];
+    const Obstacle& o = obstacles_[static_cast<std::size_t>(i)];
     const double room = std::min(o.radius_u + ball_radius_u_ + kLineShare * clearance_u_,
                                  (a - o.centre_u).norm() - 1e-9);
     if (segment_distance(a, b, o.centre_u) < room) return false;
@@ -58,7 +58,7 @@ bool PathPlanner::clear_line(const Eigen::Vector2d& a, const Eigen::Vector2d& b)
 }
 
 void PathPlanner::plan(const PlanInput& in) noexcept {
-  obstacle_count_ = static_cast<int>(std::min<std::size_t>(in.obstacles.size(), kViewMaxObstacles));
+  obstacle_count_ = static_cast<int>(std::min<std::size_t>(in.obstacles.size(), kPlanMaxObstacles));
   std::copy_n(in.obstacles.begin(), obstacle_count_, obstacles_.begin());
   goal_ = in.goal >= 0 && in.goal < obstacle_count_ ? in.goal : -1;
   aimed_cell_ = -1;
@@ -67,7 +67,7 @@ void PathPlanner::plan(const PlanInput& in) noexcept {
   half_u_ = (in.board_half_u.array() - in.ball_radius_u).max(1e-3).matrix();
   cell_u_ = half_u_ * (2.0 / kPlanCells);
   if (goal_ < 0) return;
-  const ViewObstacle& g = obstacles_[static_cast<std::size_t>(goal_)];
+  const Obstacle& g = obstacles_[static_cast<std::size_t>(goal_)];
   // a cell touches the target when the ball there is within a cell of it
   const double touch = g.radius_u + ball_radius_u_ + std::max(cell_u_.norm(), 0.75);
   int tail = 0;

@@ -1,10 +1,11 @@
 #pragma once
-// A person's route round the cylinders of the original game: a grid over the
-// board's configuration space (where the ball's centre can be), the cells a
-// ball of the given radius cannot occupy blocked, and a breadth-first
-// distance from the cells that touch the target. The player aims at the
-// farthest point down that distance it can see in a straight line (a
-// string-pulled route). Fixed-size storage, no allocation: plan() runs inside
+// A route round circular obstacles on a rectangular board (the original
+// game's cylinders): a grid over the board's configuration space (where the
+// ball's centre can be), the cells a ball of the given radius cannot occupy
+// blocked, and a breadth-first distance from the cells that touch the goal
+// obstacle. The mover aims at the farthest point down that distance it can
+// see in a straight line (a string-pulled route). The controller's route and
+// the simulated player's use it. Fixed-size storage, no allocation: plan() runs inside
 // the 1 kHz step when the target changes (45 us, bench_player), aim() every tick.
 // The game also uses reachable() to reject layouts with a walled-in target.
 // docs/simulated-player.md ("Route").
@@ -15,9 +16,16 @@
 
 #include <Eigen/Core>
 
-#include "haptics/game_view.h"
-
 namespace hb::haptics {
+
+// a solid disc the ball bumps into (the original game's cylinders)
+struct Obstacle {
+  Eigen::Vector2d centre_u{0.0, 0.0};
+  double radius_u = 0.0;
+};
+
+// the most obstacles a plan holds (fixed storage)
+inline constexpr int kPlanMaxObstacles = 16;
 
 // cells per side of the grid
 inline constexpr int kPlanCells = 64;
@@ -27,7 +35,7 @@ inline constexpr double kSqueezeClearance_u = 0.2;
 struct PlanInput {
   Eigen::Vector2d board_half_u{20.0, 20.0};  // the board's half extents
   double ball_radius_u = 4.0;
-  std::span<const ViewObstacle> obstacles;
+  std::span<const Obstacle> obstacles;
   int goal = -1;  // the target among the obstacles
   // the room the route keeps from the other cylinders (choice: a person
   // steering a ball late and noisily gives an obstacle room; with 0.5 u the
@@ -61,7 +69,7 @@ class PathPlanner {
   void spread_from(int queued) noexcept;
 
   static constexpr int kCount = kPlanCells * kPlanCells;
-  std::array<ViewObstacle, kViewMaxObstacles> obstacles_{};
+  std::array<Obstacle, kPlanMaxObstacles> obstacles_{};
   int obstacle_count_ = 0;
   int goal_ = -1;
   double ball_radius_u_ = 0.0;

@@ -61,8 +61,8 @@ void compile_window(const RoleParams& p, RoleModel& m) {
   if (m.window_ticks > kWindowCapacity_ticks) {
     reject("window_s", p.window_s, "exceeds the window capacity of 2048 ticks");
   }
-  if (!std::isfinite(p.window_fraction) || p.window_fraction < 0.0 || p.window_fraction >= 1.0) {
-    reject("window_fraction", p.window_fraction, "must lie in [0, 1)");
+  if (!std::isfinite(p.window_fraction) || p.window_fraction <= 0.0 || p.window_fraction >= 1.0) {
+    reject("window_fraction", p.window_fraction, "must lie in (0, 1)");
   }
   const double share = p.window_fraction * m.window_ticks + kCountEpsilon;
   m.required_ticks = static_cast<int>(std::floor(share)) + 1;
@@ -217,34 +217,6 @@ void fill_levels(RoleOutput& out) {
 }
 
 }  // namespace
-
-RoleParams role_params(GameVariant variant, GuidanceCondition condition) {
-  const bool original = variant == GameVariant::kOriginal;
-  RoleParams p;
-  if (condition == GuidanceCondition::kNoGuidance ||
-      condition == GuidanceCondition::kEqualControl) {
-    const bool ng = condition == GuidanceCondition::kNoGuidance;
-    const StiffnessPair k = ng ? (original ? kNoGuidanceOriginal : kNoGuidanceModified)
-                               : (original ? kEqualControlOriginal : kEqualControlModified);
-    p.policy = PolicyKind::kConstant;
-    p.human_end = k;
-    p.robot_end = k;
-    p.constant_state = ng ? RoleState::kS1 : RoleState::kS3;
-    return p;
-  }
-  if (original && condition == GuidanceCondition::kVisuoHapticCues) {
-    throw std::invalid_argument("role params: VHC exists only in the modified game (thesis L527)");
-  }
-  if (original) {
-    p.layout = FsmLayout::kPerAxis;
-    p.thresholds = ThresholdMode::kFixed;
-    p.human_end = kHumanDominanceOriginal;
-    p.robot_end = kEqualStateOriginal;
-    p.window_fraction = kWindowFractionOriginal;
-    p.transition_s = kTransitionOriginal_s;
-  }
-  return p;
-}
 
 void fix_thresholds(RoleParams& p, double low_N, double high_N) noexcept {
   p.thresholds = ThresholdMode::kFixed;

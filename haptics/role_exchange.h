@@ -19,17 +19,6 @@
 
 namespace hb::haptics {
 
-// which board game: experiment I (§3.3) or experiment II (§3.4)
-enum class GameVariant : std::uint8_t { kOriginal, kModified };
-
-// thesis L296-305 (experiment I) and L521-529 (experiment II)
-enum class GuidanceCondition : std::uint8_t {
-  kNoGuidance,
-  kEqualControl,
-  kRoleExchange,
-  kVisuoHapticCues
-};
-
 // thesis Figures 3.4 and 3.14; the value is the state number 1..4 of the log
 enum class RoleState : std::uint8_t { kS1 = 1, kS2 = 2, kS3 = 3, kS4 = 4 };
 
@@ -51,33 +40,8 @@ struct StiffnessPair {
   double k_cn_N_per_u = 0.0;
 };
 
-// thesis L298, Table A.2: NG original, CIP clamped to NIP
-inline constexpr StiffnessPair kNoGuidanceOriginal{0.09, 0.0};
-// thesis L300, Table A.2: EC original
-inline constexpr StiffnessPair kEqualControlOriginal{0.09, 0.09};
-// thesis L304, Table A.2: RE original, S1 end of the K_CN range 0.03..0.09
-inline constexpr StiffnessPair kHumanDominanceOriginal{0.09, 0.03};
-// thesis L304, L283: RE original, S3 (Equal Control) end
-inline constexpr StiffnessPair kEqualStateOriginal{0.09, 0.09};
-// thesis L523, Table A.3: EC modified
-inline constexpr StiffnessPair kEqualControlModified{0.25, 0.25};
-// thesis L529 footnote, Table A.3: RE/VHC S1 (Human Control), K_CN = 0.5 - K_HN
-inline constexpr StiffnessPair kHumanControlModified{0.45, 0.05};
-// thesis L529 footnote, Table A.3: RE/VHC S3 (Robot Control)
-inline constexpr StiffnessPair kRobotControlModified{0.05, 0.45};
-// project choice (docs/roles.md): the practice game of L533, no robot, S1's K_HN
-inline constexpr StiffnessPair kNoGuidanceModified{0.45, 0.0};
-
 // thesis L268, L275: the window of the role-exchange rule
 inline constexpr double kRoleWindow_s = 0.5;
-// thesis L268: "over 90%" of the window (experiment I)
-inline constexpr double kWindowFractionOriginal = 0.9;
-// thesis L453: "more than 80%" of the window (experiment II)
-inline constexpr double kWindowFractionModified = 0.8;
-// thesis L275: S2 and S4 last 1000 ms (experiment I)
-inline constexpr double kTransitionOriginal_s = 1.0;
-// thesis L453: the control transition period is 750 ms (experiment II)
-inline constexpr double kTransitionModified_s = 0.75;
 // project choice: 30 s forgetting, 60 windows, shorter than a 4-target trial (docs/roles.md)
 inline constexpr double kAdaptTimeConstant_s = 30.0;
 // project fallback when no practice game seeds the estimator: inside the 0-4 N of L222
@@ -91,15 +55,17 @@ struct RoleParams {
   PolicyKind policy = PolicyKind::kFsm;
   FsmLayout layout = FsmLayout::kNorm;
   ThresholdMode thresholds = ThresholdMode::kAdaptive;
-  // S1 and S3 stiffnesses; S2 and S4 ramp linearly between them (L279, L453)
-  StiffnessPair human_end = kHumanControlModified;
-  StiffnessPair robot_end = kRobotControlModified;
+  // S1 and S3 stiffnesses; S2 and S4 ramp linearly between them (L279,
+  // L453). No defaults: a task gives its own (the board game's per game and
+  // condition: game/role_tables.h); compile_role_model refuses zeros
+  StiffnessPair human_end{};
+  StiffnessPair robot_end{};
   // the state a constant policy reports (NG: S1, EC: S3; docs/roles.md)
   RoleState constant_state = RoleState::kS1;
   double window_s = kRoleWindow_s;
   // an exchange needs strictly more than this share of the window's ticks
-  double window_fraction = kWindowFractionModified;
-  double transition_s = kTransitionModified_s;
+  double window_fraction = 0.0;
+  double transition_s = 0.0;
   // kFixed: per axis (index 0 x, 1 z); the norm layout uses index 0
   Eigen::Vector2d tau_low_N{0.5, 0.5};
   Eigen::Vector2d tau_high_N{1.5, 1.5};
@@ -186,10 +152,6 @@ struct RoleOutput {
   double robot_icon_level = 0.0;
   double human_icon_level = 1.0;
 };
-
-// the thesis's params for a variant and condition; throws std::invalid_argument
-// for a pair the thesis does not run (VHC in the original game)
-RoleParams role_params(GameVariant variant, GuidanceCondition condition);
 
 // --thresholds LOW,HIGH: fix both thresholds on every axis for the whole run
 void fix_thresholds(RoleParams& p, double low_N, double high_N) noexcept;

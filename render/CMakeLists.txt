@@ -26,7 +26,7 @@ add_library(hb_render
   text_layout.cpp
   text_painter.cpp
   video_sink.cpp)
-target_include_directories(hb_render PUBLIC ${PROJECT_SOURCE_DIR})
+hb_room(hb_render render)
 target_link_libraries(hb_render
   PUBLIC Eigen3::Eigen Threads::Threads
   PRIVATE PkgConfig::OSMESA PkgConfig::FREETYPE PkgConfig::LIBPNG ZLIB::ZLIB assimp::assimp

@@ -18,9 +18,10 @@ endfunction()
 
 add_subdirectory(physics)
 add_subdirectory(haptics)
-add_subdirectory(game)
-add_subdirectory(cli)
 add_subdirectory(render)
+# the board game, and inside it the player and the application (cli/: the program as a user runs it)
+add_subdirectory(game)
+add_subdirectory(arrows)
 
 # every scenario in scenarios/ is one ctest entry (docs/scenarios.md)
 file(GLOB HB_SCENARIOS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/*.json)

@@ -8,14 +8,14 @@
 #include <cstdint>
 
 #include "fuzz_support.h"
-#include "game/render_command.h"
+#include "game/app/render_command.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  hb::game::RenderChoices c;
+  hb::game::app::RenderChoices c;
   c.events_path = hb::fuzz::write_scratch("events.jsonl", hb::fuzz::as_text(data, size));
   c.log_path = (hb::fuzz::scratch_dir() / "no-such-log.csv").string();
   c.run.level_path = HB_SOURCE_DIR "/assets/levels/modified.json";
   c.level_given = true;
-  hb::fuzz::expect_only_input_errors([&] { (void)hb::game::render_recorded_run(c); });
+  hb::fuzz::expect_only_input_errors([&] { (void)hb::game::app::render_recorded_run(c); });
   return 0;
 }

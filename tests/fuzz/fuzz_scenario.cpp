@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fuzz_support.h"
-#include "game/scenario.h"
+#include "game/app/scenario.h"
 
 namespace {
 
@@ -44,6 +44,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string_view text = hb::fuzz::as_text(data, size);
   if (too_long(text)) return 0;
   const std::string path = hb::fuzz::write_scratch("scenario.json", text);
-  hb::fuzz::expect_only_input_errors([&] { (void)hb::game::run_scenarios({path}); });
+  hb::fuzz::expect_only_input_errors([&] { (void)hb::game::app::run_scenarios({path}); });
   return 0;
 }

@@ -5,8 +5,8 @@
 #include <cstdint>
 
 #include "fuzz_support.h"
+#include "game/app/stylus_script.h"
 #include "game/model_params.h"
-#include "game/stylus_script.h"
 #include "haptics/scripted_stylus.h"
 
 namespace {
@@ -19,7 +19,7 @@ constexpr std::int64_t kTicks = 64;
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   hb::fuzz::expect_only_input_errors([&] {
     const hb::haptics::StylusScript script =
-        hb::game::parse_stylus_script(std::string(hb::fuzz::as_text(data, size)), "fuzz.csv");
+        hb::game::app::parse_stylus_script(std::string(hb::fuzz::as_text(data, size)), "fuzz.csv");
     const hb::game::ModelParams m = hb::game::default_params(hb::game::GameVersion::kModified);
     hb::haptics::ScriptedStylus stylus(script, m.hand, m.negotiation.dt_s, m.board.ball_start_u);
     for (std::int64_t tick = 0; tick < kTicks; ++tick) {

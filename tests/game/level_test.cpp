@@ -65,7 +65,7 @@ TEST(Level, RandomLayoutsLeaveEveryCylinderReachable) {
   for (std::uint64_t seed = 1; seed <= 50; ++seed) {
     const Level level = load_level(default_level_path(GameVersion::kOriginal), seed);
     ASSERT_EQ(level.cylinders.size(), 8u);
-    std::vector<haptics::ViewObstacle> solid;
+    std::vector<player::ViewObstacle> solid;
     for (const physics::Cylinder& c : level.cylinders) solid.push_back({c.centre_u, c.radius_u});
     for (int goal = 0; goal < 8; ++goal) {
       haptics::PathPlanner planner;
@@ -117,8 +117,8 @@ TEST(Level, ErrorsGiveTheLineOfTheField) {
 }
 
 TEST(Level, PitLimitsAreThoseOfThePlayersView) {
-  EXPECT_EQ(kMaxPits, haptics::kViewMaxPits);
-  EXPECT_EQ(kMaxPitCorners, static_cast<int>(haptics::ViewPit{}.corners_u.size()));
+  EXPECT_EQ(kMaxPits, player::kViewMaxPits);
+  EXPECT_EQ(kMaxPitCorners, static_cast<int>(player::ViewPit{}.corners_u.size()));
 }
 
 TEST(Level, RejectsBadLevelsNamingTheField) {

@@ -5,12 +5,14 @@
 
 #include <gtest/gtest.h>
 
-#include "game/batch_runner.h"
+#include "game/app/batch_runner.h"
 #include "game/condition.h"
 #include "haptics/scripted_stylus.h"
 
 namespace hb::game {
 namespace {
+
+using namespace hb::game::app;
 
 haptics::ScriptedStylus relaxed_hand(const ModelParams& p, Eigen::Vector2d start_u = {0, 0}) {
   return {{haptics::ScriptMode::kForce, {{0.0, {0.0, 0.0}}}}, p.hand, p.negotiation.dt_s, start_u};
@@ -20,7 +22,7 @@ haptics::ScriptedStylus relaxed_hand(const ModelParams& p, Eigen::Vector2d start
 // stiffness (a config's stiffness.* in `p` reaches it)
 ServoParams under_equal_control(const ModelParams& p) {
   ConditionChoices ec;
-  ec.condition = haptics::GuidanceCondition::kEqualControl;
+  ec.condition = GuidanceCondition::kEqualControl;
   return {p, {}, make_condition(ec, p)};
 }
 

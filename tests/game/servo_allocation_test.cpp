@@ -7,8 +7,8 @@
 #include <atomic>
 #include <cstdlib>
 
-#include "game/device_io.h"
-#include "game/run_setup.h"
+#include "game/app/device_io.h"
+#include "game/app/run_setup.h"
 #include "game/servo.h"
 
 extern "C" {
@@ -49,6 +49,8 @@ extern "C" void* realloc(void* p, std::size_t size) {
 
 namespace hb::game {
 namespace {
+
+using namespace hb::game::app;
 
 // the first ticks may still take what a run takes once (the player's first
 // route); Box2D's first contacts are warmed by the board (physics/board.cpp)

@@ -1,14 +1,16 @@
 // The role policies and cues inside the servo step.
 #include <gtest/gtest.h>
 
-#include "game/batch_runner.h"
+#include "game/app/batch_runner.h"
+#include "game/app/run_setup.h"
 #include "game/config.h"
 #include "game/input_error.h"
-#include "game/run_setup.h"
 #include "haptics/scripted_stylus.h"
 
 namespace hb::game {
 namespace {
+
+using namespace hb::game::app;
 
 RunSetup setup_for(const std::string& condition, std::optional<std::pair<double, double>> th) {
   RunChoices c;

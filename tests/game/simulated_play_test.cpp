@@ -11,13 +11,15 @@
 
 #include <gtest/gtest.h>
 
-#include "game/device_io.h"
-#include "game/run_setup.h"
+#include "game/app/device_io.h"
+#include "game/app/run_setup.h"
+#include "game/player/simulated_player.h"
 #include "game/servo.h"
-#include "haptics/simulated_player.h"
 
 namespace hb::game {
 namespace {
+
+using namespace hb::game::app;
 
 // the time limits of docs/simulated-player.md: 5 modified trials in 600 s
 // (a condition of experiment II), 15 original games in 1800 s (a session of
@@ -65,15 +67,15 @@ void count_event(const Event& e, PlayResult& r) {
   (handover ? r.handover_at_u : r.takeover_at_u).push_back(e.ball_u);
 }
 
-PlayResult play(haptics::Persona persona, GameVersion game, const char* condition, int trials,
+PlayResult play(player::Persona persona, GameVersion game, const char* condition, int trials,
                 std::uint64_t seed) {
   const double limit_s = game == GameVersion::kOriginal ? kOriginalLimit_s : kModifiedLimit_s;
   const RunSetup setup = make_run_setup(choices(game, condition, trials, seed));
   const ServoParams& p = setup.params;
   ServoState state(p);
-  const haptics::PlayerParams subject = haptics::draw_subject(persona, seed);
-  haptics::SimulatedPlayer player(subject, p.model.hand.m_per_u, p.model.negotiation.dt_s,
-                                  p.model.board.ball_start_u);
+  const player::PlayerParams subject = player::draw_subject(persona, seed);
+  player::SimulatedPlayer player(subject, p.model.hand.m_per_u, p.model.negotiation.dt_s,
+                                 p.model.board.ball_start_u);
   const auto max_ticks = static_cast<std::int64_t>(limit_s / p.model.negotiation.dt_s);
   PlayResult r;
   for (std::int64_t t = 0; t < max_ticks && !r.finished; ++t) {
@@ -87,13 +89,13 @@ PlayResult play(haptics::Persona persona, GameVersion game, const char* conditio
   return r;
 }
 
-std::string describe(haptics::Persona persona, GameVersion game, const char* condition,
+std::string describe(player::Persona persona, GameVersion game, const char* condition,
                      std::uint64_t seed, const PlayResult& r) {
   char line[256];
   std::snprintf(line, sizeof line,
                 "%s %s %s seed %llu: finished %d in %.1f s, %d games, %d faults, max %.2f N, "
                 "%d handovers, %d takeovers",
-                haptics::to_string(persona), std::string(to_string(game)).c_str(), condition,
+                player::to_string(persona), std::string(to_string(game)).c_str(), condition,
                 static_cast<unsigned long long>(seed), r.finished ? 1 : 0, r.time_s, r.games,
                 r.faults, r.max_force_N, r.handovers, r.takeovers);
   return line;
@@ -105,11 +107,11 @@ std::string describe(haptics::Persona persona, GameVersion game, const char* con
 namespace hb::game {
 namespace {
 
-class SimulatedPlay : public ::testing::TestWithParam<haptics::Persona> {};
+class SimulatedPlay : public ::testing::TestWithParam<player::Persona> {};
 
 // the modified game: 5 trials under EC, RE and VHC within the time limit
 TEST_P(SimulatedPlay, FinishesFiveModifiedTrialsUnderEveryCondition) {
-  const haptics::Persona persona = GetParam();
+  const player::Persona persona = GetParam();
   for (const char* condition : {"EC", "RE", "VHC"}) {
     const std::uint64_t seed = std::string(condition) == "VHC" ? 2 : 1;
     const PlayResult r = play(persona, GameVersion::kModified, condition, 5, seed);
@@ -130,7 +132,7 @@ TEST_P(SimulatedPlay, FinishesFiveModifiedTrialsUnderEveryCondition) {
 // the original game: 15 games under NG, EC and RE (RE adds a calibration
 // game under NG before each block of 5: 18 games) within the session
 TEST_P(SimulatedPlay, FinishesFifteenOriginalGamesUnderEveryCondition) {
-  const haptics::Persona persona = GetParam();
+  const player::Persona persona = GetParam();
   for (const char* condition : {"NG", "EC", "RE"}) {
     const std::uint64_t seed = 1;
     const PlayResult r = play(persona, GameVersion::kOriginal, condition, 15, seed);
@@ -145,9 +147,9 @@ TEST_P(SimulatedPlay, FinishesFifteenOriginalGamesUnderEveryCondition) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Personas, SimulatedPlay, ::testing::ValuesIn(haptics::kAllPersonas),
-                         [](const ::testing::TestParamInfo<haptics::Persona>& p) {
-                           return std::string(haptics::to_string(p.param));
+INSTANTIATE_TEST_SUITE_P(Personas, SimulatedPlay, ::testing::ValuesIn(player::kAllPersonas),
+                         [](const ::testing::TestParamInfo<player::Persona>& p) {
+                           return std::string(player::to_string(p.param));
                          });
 
 }  // namespace

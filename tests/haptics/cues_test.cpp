@@ -195,11 +195,5 @@ TEST(Cues, BadParamsAreRejectedNamingTheField) {
   EXPECT_NO_THROW(compile_cue_model(CueParams{}));
 }
 
-TEST(Cues, OnlyVhcHasCues) {
-  EXPECT_TRUE(condition_has_cues(GuidanceCondition::kVisuoHapticCues));
-  EXPECT_FALSE(condition_has_cues(GuidanceCondition::kRoleExchange));
-  EXPECT_FALSE(condition_has_cues(GuidanceCondition::kEqualControl));
-}
-
 }  // namespace
 }  // namespace hb::haptics

@@ -10,7 +10,7 @@ namespace {
 constexpr double kBallRadius_u = 4.0;  // the original game (Table A.1)
 const Eigen::Vector2d kHalf{20.0, 20.0};
 
-PlanInput input(const std::vector<ViewObstacle>& obstacles, int goal) {
+PlanInput input(const std::vector<Obstacle>& obstacles, int goal) {
   return {kHalf, kBallRadius_u, std::span(obstacles.data(), obstacles.size()), goal};
 }
 
@@ -22,10 +22,10 @@ struct Roll {
 
 // a ball that rolls 0.05 u a step toward the planner's aim, as a careful
 // hand would steer it
-Roll roll_to_target(PathPlanner& planner, const std::vector<ViewObstacle>& obstacles, int goal,
+Roll roll_to_target(PathPlanner& planner, const std::vector<Obstacle>& obstacles, int goal,
                     Eigen::Vector2d ball, double crossing_z_u = 0.0) {
   Roll roll;
-  const ViewObstacle& g = obstacles[static_cast<std::size_t>(goal)];
+  const Obstacle& g = obstacles[static_cast<std::size_t>(goal)];
   for (int step = 0; step < 20000; ++step) {
     if ((ball - g.centre_u).norm() <= g.radius_u + kBallRadius_u + 0.05) {
       roll.steps = step;
@@ -48,7 +48,7 @@ Roll roll_to_target(PathPlanner& planner, const std::vector<ViewObstacle>& obsta
 }
 
 TEST(PathPlanner, AimsStraightAtATargetInPlainSight) {
-  const std::vector<ViewObstacle> obstacles{{{10.0, 10.0}, 2.0}, {{-12.0, 8.0}, 2.0}};
+  const std::vector<Obstacle> obstacles{{{10.0, 10.0}, 2.0}, {{-12.0, 8.0}, 2.0}};
   PathPlanner planner;
   planner.plan(input(obstacles, 0));
   ASSERT_TRUE(planner.planned());
@@ -60,7 +60,7 @@ TEST(PathPlanner, LeadsRoundACylinderThatWallsOffTheDirectWay) {
   // ball against the left wall, leaning on target 0 and heading for target 6
   // below it; between target 0 and the wall there are 2.2 u, less than the
   // ball's diameter, so the way is round the right of it
-  const std::vector<ViewObstacle> obstacles{{{-11.8, -1.2}, 2.0}, {{-14.0, -12.3}, 2.0}};
+  const std::vector<Obstacle> obstacles{{{-11.8, -1.2}, 2.0}, {{-14.0, -12.3}, 2.0}};
   PathPlanner planner;
   planner.plan(input(obstacles, 1));
   const Eigen::Vector2d ball{-16.0, 3.1};
@@ -76,7 +76,7 @@ TEST(PathPlanner, FindsTheWayOutOfAPocket) {
   // three cylinders and the right wall form a pocket whose ways out, beside
   // the cylinder in front, are 4.1 u wider than the ball (the route keeps
   // 1.5 u from each cylinder)
-  const std::vector<ViewObstacle> obstacles{
+  const std::vector<Obstacle> obstacles{
       {{15.0, -8.0}, 2.0}, {{1.0, 0.0}, 2.0}, {{15.0, 8.0}, 2.0}, {{-12.0, 0.0}, 2.0}};
   PathPlanner planner;
   planner.plan(input(obstacles, 3));
@@ -89,7 +89,7 @@ TEST(PathPlanner, FindsTheWayOutOfAPocket) {
 
 TEST(PathPlanner, KnowsAWalledInTargetIsOutOfReach) {
   // the target in the corner, two cylinders closing the corner off
-  const std::vector<ViewObstacle> obstacles{
+  const std::vector<Obstacle> obstacles{
       {{15.0, 15.0}, 2.0}, {{15.0, 5.0}, 2.0}, {{5.0, 15.0}, 2.0}, {{8.0, 8.0}, 2.0}};
   PathPlanner planner;
   planner.plan(input(obstacles, 0));
@@ -99,7 +99,7 @@ TEST(PathPlanner, KnowsAWalledInTargetIsOutOfReach) {
 }
 
 TEST(PathPlanner, WithoutATargetNothingIsPlanned) {
-  const std::vector<ViewObstacle> obstacles{{{10.0, 10.0}, 2.0}};
+  const std::vector<Obstacle> obstacles{{{10.0, 10.0}, 2.0}};
   PathPlanner planner;
   planner.plan(input(obstacles, 3));
   EXPECT_FALSE(planner.planned());

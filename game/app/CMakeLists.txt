@@ -1,0 +1,30 @@
+# the application around the tasks: the CLI, the runners and the device I/O,
+# the logs, events and summaries, the video, the scenarios
+add_library(hb_app
+  atomic_file.cpp
+  batch_runner.cpp
+  cli.cpp
+  device_io.cpp
+  event_log.cpp
+  interrupt.cpp
+  log_csv.cpp
+  log_reader.cpp
+  option_values.cpp
+  output_paths.cpp
+  realtime_runner.cpp
+  recorded_run.cpp
+  render_command.cpp
+  replay_stylus.cpp
+  run_command.cpp
+  run_setup.cpp
+  scenario.cpp
+  stylus_script.cpp
+  summary.cpp
+  video_output.cpp)
+hb_room(hb_app game/app)
+# CLI11 is the command line's alone
+target_link_libraries(hb_app PUBLIC hb_game PRIVATE CLI11::CLI11 hb_warnings)
+
+add_executable(hapticboard main.cpp)
+target_link_libraries(hapticboard PRIVATE hb_app hb_warnings)
+set_target_properties(hapticboard PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,0 +1,384 @@
+#include "game/player/simulated_player.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "haptics/polygon.h"
+#include "haptics/segment.h"
+
+namespace hb::game::player {
+namespace {
+
+// a percept's robot level above this means the robot leads (experiment II:
+// S1 0.1, S3 0.9; experiment I: S1 0.25, S3 0.5; docs/roles.md)
+constexpr double kRobotLeadsLevel = 0.45;
+// the role state number of Robot Control (S3; Figures 3.4 and 3.14)
+constexpr std::uint8_t kRobotControlState = 3;
+// the state number of the ramp back to human control (S4)
+constexpr std::uint8_t kReturnState = 4;
+// choice: a hand lets go of a force three times faster than it builds one
+constexpr double kReleaseSpeedup = 3.0;
+// choice: a player taking control raises its push by 3 N/s above its
+// cruise force until the robot yields, not straight to its maximum, so that
+// the HIP is no farther from NIP than the takeover needs
+constexpr double kEscalation_N_per_s = 3.0;
+// choice: a ball slower than this while far from the aim is stuck (on a
+// cylinder of the original game, which the view does not show); after
+// kStuck_s the player pushes sideways for kDetour_s to slide around it
+constexpr double kStuckSpeed_u_per_s = 0.3;
+constexpr double kStuckDistance_u = 8.0;
+constexpr int kStuckTicks = 700;
+constexpr int kDetourTicks = 1500;
+// choice: after a fall a player keeps at least this far from the pits, with
+// at least this gain, until its target changes (it learnt; no second fall
+// at the same spot in a row)
+constexpr double kBurntMargin_u = 2.0;
+constexpr double kBurntGain_N_per_u = 1.0;
+// choice: every fall halves the chance of cutting a corner again (a player
+// learns from restarting the trial, thesis L610)
+constexpr double kShortcutLearning = 0.5;
+// choice: a relaxed player feels relieved while the ball moves toward its aim
+// faster than this, or is within kArrived_u of it
+constexpr double kProgress_u_per_s = 1.5;
+constexpr double kArrived_u = 2.0;
+// choice: how far along its route the player looks for a point in sight
+// (about two ball diameters of the original game)
+constexpr double kRouteLookahead_u = 16.0;
+// below this the intent has no direction worth pushing along (N)
+constexpr double kNoDirection_N = 1e-6;
+
+Eigen::Vector2d saturate(const Eigen::Vector2d& f, double max_N) noexcept {
+  const double n = f.norm();
+  return n > max_N ? Eigen::Vector2d(f * (max_N / n)) : f;
+}
+
+bool finite(const Eigen::Vector2d& v) noexcept {
+  return std::isfinite(v.x()) && std::isfinite(v.y());
+}
+
+// the aim of the modified game: the via point of the stage (Figure 3.17)
+void perceive_modified(const PlayerParams& p, const GameView& v, Percept& out) noexcept {
+  if (v.via_stage == 0) {
+    out.aim_u = v.entrance_u;
+    const bool near = (v.ball_u - v.entrance_u).norm() < p.handover_radius_u;
+    out.zone = near ? PlayZone::kHandover : PlayZone::kOpen;
+    return;
+  }
+  out.aim_u = v.via_stage == 1 ? v.target_u : v.leave_by_u;
+  out.zone = PlayZone::kHandover;
+}
+
+// the original game: for the target (round the cylinders: route()); near it
+// is where one yields. The personas' radii are drawn for the modified game's
+// 80 u board; on a smaller board they shrink with it (the original's 40 u
+// board halves them), so that the open part of the way keeps its share.
+void perceive_original(const PlayerParams& p, const GameView& v, Percept& out) noexcept {
+  out.aim_u = v.target_u;
+  const double gap = (v.ball_u - v.target_u).norm() - v.target_radius_u - v.ball_radius_u;
+  const double radius_u = p.handover_radius_u * std::min(1.0, v.board_half_width_u / 40.0);
+  out.zone = gap < radius_u ? PlayZone::kHandover : PlayZone::kOpen;
+}
+
+// the game's own even-odd test (haptics/polygon.h), on the view's corners
+bool inside(const ViewPit& pit, const Eigen::Vector2d& p) noexcept {
+  return haptics::inside_polygon(
+      std::span(pit.corners_u.data(), static_cast<std::size_t>(pit.corner_count)), p);
+}
+
+int delay_ticks(double delay_s, double dt_s) noexcept {
+  const long ticks = std::lround(delay_s / dt_s);
+  return static_cast<int>(std::clamp(ticks, 0L, static_cast<long>(kPerceptRing - 1)));
+}
+
+}  // namespace
+
+PlayerModel make_player_model(const PlayerParams& params, double m_per_u, double dt_s,
+                              const DeviceLimits& limits) {
+  PlayerModel m;
+  m.params = params;
+  m.params.hand.m_per_u = m_per_u;
+  m.dt_s = dt_s;
+  m.delay_ticks = delay_ticks(params.visual_delay_s, dt_s);
+  m.haptic_delay_ticks = delay_ticks(params.haptic_delay_s, dt_s);
+  m.command_alpha = 1.0 - std::exp(-2.0 * std::numbers::pi * params.bandwidth_Hz * dt_s);
+  // a first-order filter y += a (x - y) of unit white noise has variance
+  // a / (2 - a): scaling its input by sqrt((2 - a) / a) makes it unit variance
+  m.release_alpha =
+      1.0 - std::exp(-2.0 * std::numbers::pi * kReleaseSpeedup * params.bandwidth_Hz * dt_s);
+  m.escalation_N_per_tick = kEscalation_N_per_s * dt_s;
+  m.noise_gain = std::sqrt((2.0 - m.command_alpha) / m.command_alpha);
+  m.patience_ticks = static_cast<int>(std::lround(params.relax_patience_s / dt_s));
+  m.workspace_half_u = limits.workspace_half_mm * 1e-3 / m_per_u;
+  return m;
+}
+
+Percept perceive(const PlayerParams& params, const GameView& view) noexcept {
+  Percept out;
+  out.ball_u = view.ball_u;
+  out.ball_velocity_u_per_s = view.ball_velocity_u_per_s;
+  out.in_pit = view.in_pit;
+  out.robot_level = view.robot_level;
+  out.role_state = view.role_state;
+  out.target_u = view.target_u;
+  out.via_stage = view.via_stage;
+  out.countdown_game = view.countdown_game;
+  out.entrance_u = view.entrance_u;
+  out.aim_u = view.ball_u;
+  if (!view.has_target) return out;
+  if (view.in_pit >= 0 && view.in_pit < view.pit_count) {
+    out.aim_u = view.pits[static_cast<std::size_t>(view.in_pit)].escape_u;
+    out.zone = PlayZone::kPit;
+  } else if (view.countdown_game) {
+    perceive_modified(params, view, out);
+  } else {
+    perceive_original(params, view, out);
+  }
+  return out;
+}
+
+double pit_distance_u(const ViewPit& pit, const Eigen::Vector2d& p,
+                      Eigen::Vector2d& out_dir) noexcept {
+  double best = INFINITY;
+  Eigen::Vector2d nearest = p;
+  const int n = pit.corner_count;
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector2d q =
+        haptics::nearest_on_segment(pit.corners_u[static_cast<std::size_t>(i)],
+                                    pit.corners_u[static_cast<std::size_t>((i + 1) % n)], p);
+    const double d = (p - q).norm();
+    if (d < best) {
+      best = d;
+      nearest = q;
+    }
+  }
+  const bool in = inside(pit, p);
+  const Eigen::Vector2d away = in ? Eigen::Vector2d(nearest - p) : Eigen::Vector2d(p - nearest);
+  const double len = away.norm();
+  out_dir = len > 0.0 ? Eigen::Vector2d(away / len) : Eigen::Vector2d(0.0, 0.0);
+  return in ? -best : best;
+}
+
+SimulatedPlayer::SimulatedPlayer(const PlayerParams& subject, double m_per_u, double dt_s,
+                                 const Eigen::Vector2d& hip_start_u, const DeviceLimits& limits)
+    : model_(make_player_model(subject, m_per_u, dt_s, limits)), limits_(limits) {
+  state_.hand.position_u = hip_start_u;
+  state_.hand.rest_u = hip_start_u;
+  state_.rng = PlayerRandom(subject.play_seed);
+}
+
+void SimulatedPlayer::observe(const GameView& view) noexcept {
+  // the pits do not move; copy them only when the layout changes
+  if (view.pit_count != pit_count_) {
+    pit_count_ = std::clamp(view.pit_count, 0, kViewMaxPits);
+    std::copy_n(view.pits.begin(), pit_count_, pits_.begin());
+  }
+  roles_exchange_ = view.roles_exchange;
+  roles_explained_ = view.roles_explained;
+  Percept now = perceive(model_.params, view);
+  if (now.zone == PlayZone::kOpen || now.zone == PlayZone::kHandover) route(view, now);
+  state_.head = (state_.head + 1) % kPerceptRing;
+  state_.ring[static_cast<std::size_t>(state_.head)] = now;
+  state_.filled = std::min(state_.filled + 1, kPerceptRing);
+}
+
+// the original game's cylinders stand in the way: plan a route round them
+// when the target changes and steer for the farthest route point in sight
+void SimulatedPlayer::route(const GameView& view, Percept& now) noexcept {
+  if (view.countdown_game || view.obstacle_count == 0) return;
+  if (!route_planned_ || view.target_u != planned_target_u_) {
+    int goal = -1;
+    for (int i = 0; i < view.obstacle_count; ++i) {
+      if ((view.obstacles[static_cast<std::size_t>(i)].centre_u - view.target_u).norm() < 1e-6)
+        goal = i;
+    }
+    const auto count = static_cast<std::size_t>(std::min(view.obstacle_count, kViewMaxObstacles));
+    planner_.plan_from({Eigen::Vector2d(view.board_half_width_u, view.board_half_depth_u),
+                        view.ball_radius_u, std::span(view.obstacles.data(), count), goal},
+                       view.ball_u);
+    planned_target_u_ = view.target_u;
+    route_planned_ = true;  // once per target, even if the target is not a cylinder of the view
+  }
+  if (planner_.planned()) now.aim_u = planner_.aim(view.ball_u, kRouteLookahead_u);
+}
+
+const Percept& SimulatedPlayer::at_delay(int ticks) const noexcept {
+  const int back = std::min(ticks, state_.filled - 1);
+  return state_.ring[static_cast<std::size_t>((state_.head - back + kPerceptRing) % kPerceptRing)];
+}
+
+Percept SimulatedPlayer::seen() const noexcept {
+  if (state_.filled == 0) {
+    Percept p;
+    p.ball_u = state_.hand.position_u;
+    p.aim_u = p.ball_u;
+    return p;
+  }
+  Percept p = at_delay(model_.delay_ticks);
+  // make up part of the delay by extrapolating the ball (the prediction share)
+  const int back = std::min(model_.delay_ticks, state_.filled - 1);
+  const double ahead_s = model_.params.prediction * back * model_.dt_s;
+  p.ball_u += ahead_s * p.ball_velocity_u_per_s;
+  // the roles are felt in the hand, sooner than the ball is seen
+  const Percept& felt = at_delay(model_.haptic_delay_ticks);
+  p.role_state = felt.role_state;
+  p.robot_level = felt.robot_level;
+  return p;
+}
+
+void SimulatedPlayer::enter_zone(PlayZone zone) noexcept {
+  const PlayerParams& p = model_.params;
+  state_.zone = zone;
+  state_.relaxed_ticks = 0;
+  // one decision per approach: in a hand-over zone "yield" is handing over,
+  // in the open it is taking control (thesis L659-706, Figure 3.22)
+  const double u = state_.rng.uniform();
+  if (zone == PlayZone::kHandover) {
+    state_.yield_here = u < p.handover_probability;
+  } else if (zone == PlayZone::kOpen) {
+    state_.yield_here = u < p.takeover_probability;
+  } else {
+    state_.yield_here = false;
+  }
+  // a careless player heads straight for the target instead of the
+  // corridor, until a fall teaches it better for that target
+  state_.shortcut_here =
+      state_.rng.uniform() < p.shortcut_probability * state_.shortcut_scale && !state_.burnt;
+  if (zone == PlayZone::kPit) {
+    state_.burnt = true;
+    state_.shortcut_scale *= kShortcutLearning;
+  }
+}
+
+PlayMode SimulatedPlayer::choose_mode(const Percept& s) noexcept {
+  const PlayerParams& p = model_.params;
+  // control coming back (S4) stiffens the spring under a hand that was
+  // pushing far from NIP; whoever feels it lets go until the ramp is over
+  if (roles_exchange_ && (s.role_state[0] == kReturnState || s.role_state[1] == kReturnState)) {
+    return PlayMode::kRelax;
+  }
+  const bool strategic = roles_exchange_ && (roles_explained_ || p.aware_unexplained);
+  if (!strategic || s.zone == PlayZone::kPit || s.zone == PlayZone::kNone) return PlayMode::kSteer;
+  const bool robot_leads = s.robot_level > kRobotLeadsLevel;
+  const bool wants_lead = s.zone == PlayZone::kOpen ? state_.yield_here : !state_.yield_here;
+  // push hard only while the robot holds control (S3): once control comes
+  // back (S4) the hand eases off, or the stiffening spring would pull hard
+  const bool robot_holds =
+      s.role_state[0] == kRobotControlState || s.role_state[1] == kRobotControlState;
+  if (wants_lead) return robot_holds ? PlayMode::kTakeOver : PlayMode::kSteer;
+  // relaxing: a person who is not relieved soon enough steers again; relief
+  // is the robot leading and the ball on its way (a robot that leans the
+  // ball on a cylinder in its way does not relieve anyone)
+  const Eigen::Vector2d to_aim = s.aim_u - s.ball_u;
+  const bool on_its_way = s.ball_velocity_u_per_s.dot(to_aim) > kProgress_u_per_s * to_aim.norm() ||
+                          to_aim.norm() < kArrived_u;
+  state_.relaxed_ticks = robot_leads && on_its_way ? 0 : state_.relaxed_ticks + 1;
+  return state_.relaxed_ticks > model_.patience_ticks ? PlayMode::kSteer : PlayMode::kRelax;
+}
+
+Eigen::Vector2d SimulatedPlayer::intent_N(const Percept& s, PlayMode mode) const noexcept {
+  const PlayerParams& p = model_.params;
+  if (mode == PlayMode::kRelax) return {0.0, 0.0};
+  const Eigen::Vector2d pd =
+      p.kp_N_per_u * (s.aim_u - s.ball_u) - p.kd_Ns_per_u * s.ball_velocity_u_per_s;
+  const double cruise_N = p.cruise_fraction * p.max_force_N;
+  if (mode == PlayMode::kTakeOver && pd.norm() > kNoDirection_N) {
+    // a person taking control pushes harder and harder along its way
+    const double push_N = cruise_N + model_.escalation_N_per_tick * state_.takeover_ticks;
+    return pd.normalized() * std::min(push_N, p.max_force_N);
+  }
+  return saturate(pd, cruise_N);
+}
+
+Eigen::Vector2d SimulatedPlayer::avoidance_N(const Percept& s) noexcept {
+  const PlayerParams& p = model_.params;
+  const Eigen::Vector2d ahead = s.ball_u + p.lookahead_s * s.ball_velocity_u_per_s;
+  // a player who just fell is careful until the target changes
+  const double margin_u = state_.burnt ? std::max(p.pit_margin_u, kBurntMargin_u) : p.pit_margin_u;
+  const double gain =
+      state_.burnt ? std::max(p.avoid_gain_N_per_u, kBurntGain_N_per_u) : p.avoid_gain_N_per_u;
+  Eigen::Vector2d push{0.0, 0.0};
+  for (int i = 0; i < pit_count_; ++i) {
+    if (i == s.in_pit) continue;
+    const ViewPit& pit = pits_[static_cast<std::size_t>(i)];
+    Eigen::Vector2d dir_now;
+    Eigen::Vector2d dir_ahead;
+    const double d_now = pit_distance_u(pit, s.ball_u, dir_now);
+    const double d_ahead = pit_distance_u(pit, ahead, dir_ahead);
+    // the nearer of now and where the ball is going decides the push
+    const double d = std::min(d_now, d_ahead);
+    if (d >= margin_u) continue;
+    push += gain * (margin_u - d) * (d_now < d_ahead ? dir_now : dir_ahead);
+  }
+  state_.avoiding = push.squaredNorm() > 0.0;
+  return push;
+}
+
+Eigen::Vector2d SimulatedPlayer::detour_N(const Percept& s) noexcept {
+  const Eigen::Vector2d to_aim = s.aim_u - s.ball_u;
+  const bool far = to_aim.norm() > kStuckDistance_u;
+  const bool slow = s.ball_velocity_u_per_s.norm() < kStuckSpeed_u_per_s;
+  // a routed player knows its way round the cylinders and needs no detour
+  const bool lost = far && slow && state_.mode != PlayMode::kRelax && !planner_.planned();
+  state_.stuck_ticks = lost ? state_.stuck_ticks + 1 : 0;
+  if (state_.stuck_ticks > kStuckTicks && state_.detour_ticks == 0) {
+    state_.detour_ticks = kDetourTicks;
+    state_.detour_sign = state_.rng.uniform() < 0.5 ? -1.0 : 1.0;
+  }
+  if (state_.detour_ticks == 0) return {0.0, 0.0};
+  --state_.detour_ticks;
+  const Eigen::Vector2d side{-to_aim.y(), to_aim.x()};
+  const double cruise_N = model_.params.cruise_fraction * model_.params.max_force_N;
+  return side.normalized() * (state_.detour_sign * cruise_N);
+}
+
+Eigen::Vector2d SimulatedPlayer::noisy_voluntary_N() noexcept {
+  const PlayerModel& m = model_;
+  // signal-dependent noise (Harris and Wolpert 1998), band-limited like the
+  // command so it moves the hand as a person's force fluctuations do
+  const std::array<double, 2> g = state_.rng.gaussian_pair();
+  const Eigen::Vector2d white{g[0] * m.noise_gain, g[1] * m.noise_gain};
+  state_.noise_unit += m.command_alpha * (white - state_.noise_unit);
+  const double sd_N = m.params.noise_coefficient * state_.command_N.norm();
+  Eigen::Vector2d f = saturate(state_.command_N + sd_N * state_.noise_unit, m.params.max_force_N);
+  // the hand cannot leave the device's workspace: no push further out
+  for (int a = 0; a < 2; ++a) {
+    const double h = state_.hand.position_u[a];
+    if (std::abs(h) >= m.workspace_half_u[a] && f[a] * h > 0.0) f[a] = 0.0;
+  }
+  return f;
+}
+
+Eigen::Vector2d SimulatedPlayer::read_position_u(std::int64_t tick) noexcept {
+  (void)tick;
+  Percept s = seen();
+  if (state_.burnt && s.target_u != state_.burnt_target_u && s.zone != PlayZone::kPit) {
+    state_.burnt = false;
+  }
+  if (s.zone != state_.zone) enter_zone(s.zone);
+  if (s.zone == PlayZone::kPit) state_.burnt_target_u = s.target_u;
+  // cutting short: on the way in straight for the target, on the way out
+  // straight for the next corridor, across the pit beside it
+  const bool cut_short = state_.shortcut_here && s.countdown_game && s.zone != PlayZone::kPit;
+  if (cut_short && s.via_stage == 0) s.aim_u = s.target_u;
+  if (cut_short && s.via_stage == 2) s.aim_u = s.entrance_u;
+  state_.mode = choose_mode(s);
+  state_.takeover_ticks = state_.mode == PlayMode::kTakeOver ? state_.takeover_ticks + 1 : 0;
+  Eigen::Vector2d intent = intent_N(s, state_.mode) + avoidance_N(s) + detour_N(s);
+  intent = saturate(intent, model_.params.max_force_N);
+  if (!finite(intent)) intent.setZero();
+  const bool falling = intent.squaredNorm() < state_.command_N.squaredNorm();
+  const double alpha = falling ? model_.release_alpha : model_.command_alpha;
+  state_.command_N += alpha * (intent - state_.command_N);
+  state_.voluntary_N = noisy_voluntary_N();
+  hand_step(model_.params.hand, state_.hand, state_.voluntary_N, state_.device_N, model_.dt_s);
+  return state_.hand.position_u;
+}
+
+void SimulatedPlayer::write_force_N(const Eigen::Vector3d& force_N) noexcept {
+  // y is the vibrotactile cue: felt, but off the board plane
+  const Eigen::Vector2d f{force_N.x(), force_N.z()};
+  state_.device_N = finite(f) ? f : Eigen::Vector2d(0.0, 0.0);
+}
+
+}  // namespace hb::game::player

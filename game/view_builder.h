@@ -1,0 +1,23 @@
+#pragma once
+// Translates the game's state into the plain GameView a player sees (the
+// player knows no game types). The servo composition calls it at the start of
+// every tick; it knows nothing of the servo.
+
+#include "game/condition.h"
+#include "game/model_params.h"
+#include "game/player/game_view.h"
+#include "game/rules.h"
+#include "game/sample.h"
+
+namespace hb::game {
+
+// the parts that never change: the board, the pits, the condition
+void init_game_view(const ModelParams& model, const RulesParams& rules,
+                    const ConditionParams& condition, player::GameView& view) noexcept;
+
+// the parts of this tick: ball, target, via stage, roles
+void update_game_view(const RulesParams& rules, const ConditionParams& condition,
+                      const RulesState& state, const Sample& sample,
+                      player::GameView& view) noexcept;
+
+}  // namespace hb::game

@@ -1,0 +1,14 @@
+hb_add_test(cli_test SOURCES cli_test.cpp determinism_test.cpp render_cli_test.cpp
+  failed_runs_test.cpp replay_test.cpp cli_harness.cpp
+  LIBS hb_app)
+add_dependencies(cli_test hapticboard)
+# real time: run alone, so that other tests do not load the second core under it
+hb_add_test(realtime_cli_test SOURCES realtime_cli_test.cpp cli_harness.cpp LIBS hb_app
+  LABELS realtime SERIAL)
+add_dependencies(realtime_cli_test hapticboard)
+# the bad-input tables: every refused input of docs/errors.md, counted
+hb_add_test(bad_input_table_test SOURCES bad_input_table_test.cpp cli_harness.cpp
+  bad_inputs/cli_option_cases.cpp bad_inputs/output_clash_cases.cpp bad_inputs/script_cases.cpp
+  bad_inputs/config_cases.cpp bad_inputs/level_cases.cpp bad_inputs/scenario_cases.cpp
+  bad_inputs/render_cases.cpp LIBS hb_app LABELS bad_input)
+add_dependencies(bad_input_table_test hapticboard)

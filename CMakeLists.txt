@@ -28,7 +28,7 @@ add_library(hb_warnings INTERFACE)
 target_compile_options(hb_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                                              -Wsign-conversion)
 # results must not depend on whether the compiler fuses a*b+c into one
-# rounding (an FMA): contraction off for every target of ours (docs/model.md)
+# rounding (an FMA): contraction off for every target of ours (docs/architecture.md)
 add_compile_options(-ffp-contract=off)
 
 # The house (docs/architecture.md): one library per room, and each room's

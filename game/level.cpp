@@ -12,7 +12,6 @@
 #include "game/input_error.h"
 #include "game/json_input.h"
 #include "game/random.h"
-#include "game/rules.h"
 #include "game/text_file.h"
 #include "haptics/path_planner.h"
 #include "haptics/polygon.h"

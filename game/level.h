@@ -16,6 +16,8 @@ namespace hb::game {
 
 // the most pits of a level and corners of a pit: what the player's view
 // can describe (game/player_view.cpp copies them), so none is ever cut
+// the most targets a level may have (the rules' state keeps a fixed array)
+inline constexpr int kMaxTargets = 16;
 inline constexpr int kMaxPits = player::kViewMaxPits;
 inline constexpr int kMaxPitCorners = player::kViewMaxPitCorners;
 

@@ -15,8 +15,6 @@
 
 namespace hb::game {
 
-// the most targets a level may have (the state keeps a fixed array)
-inline constexpr int kMaxTargets = 16;
 // the most events one tick can raise (hit + trial end + message + start)
 inline constexpr int kMaxEventsPerTick = 8;
 

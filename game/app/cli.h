@@ -1,12 +1,10 @@
 #pragma once
-// The command line of build/hapticboard: subcommands, options, exit status
-// (0 success, 1 failure at run time, 2 bad input).
+// The command line of build/hapticboard: its subcommands and options; the
+// exit status is game/app/exit_status.h's.
+
+#include "game/app/exit_status.h"
 
 namespace hb::game::app {
-
-inline constexpr int kExitOk = 0;
-inline constexpr int kExitRuntime = 1;
-inline constexpr int kExitBadInput = 2;
 
 int run_cli(int argc, char** argv);
 

@@ -3,9 +3,9 @@
 // tick, the outputs are flushed with whole rows, the summary says
 // "interrupted", and the program exits with 130.
 
-namespace hb::game::app {
+#include "game/app/exit_status.h"
 
-inline constexpr int kExitInterrupted = 130;
+namespace hb::game::app {
 
 // installs the handlers (idempotent)
 void catch_interrupts() noexcept;

@@ -11,8 +11,8 @@
 #include <CLI/CLI.hpp>
 
 #include "game/app/batch_runner.h"
-#include "game/app/cli.h"
 #include "game/app/event_log.h"
+#include "game/app/exit_status.h"
 #include "game/app/interrupt.h"
 #include "game/app/log_csv.h"
 #include "game/app/option_values.h"

@@ -1,6 +1,7 @@
 #include "haptics/role_exchange.h"
 
 #include <cmath>
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 
@@ -98,14 +99,15 @@ void window_reset(ForceWindow& w) {
 
 // running counts: the flag leaving a full window is subtracted
 void window_push(ForceWindow& w, int length, bool below, bool above) {
+  const auto at = static_cast<std::size_t>(w.head);  // 0 <= head < length <= capacity
   if (w.filled == length) {
-    const std::uint8_t old = w.flags[w.head];
+    const std::uint8_t old = w.flags[at];
     w.below -= old & 1;
     w.above -= (old >> 1) & 1;
   } else {
     ++w.filled;
   }
-  w.flags[w.head] = static_cast<std::uint8_t>((below ? 1 : 0) | (above ? 2 : 0));
+  w.flags[at] = static_cast<std::uint8_t>((below ? 1 : 0) | (above ? 2 : 0));
   w.below += below ? 1 : 0;
   w.above += above ? 1 : 0;
   if (++w.head == length) w.head = 0;
@@ -180,16 +182,17 @@ Eigen::Vector2d compared_force(const RoleModel& m, const Eigen::Vector2d& f_hip_
   return Eigen::Vector2d::Constant(f_hip_N.norm());
 }
 
-int channel_of_axis(const RoleModel& m, int axis) {
+std::size_t channel_of_axis(const RoleModel& m, std::size_t axis) {
   return m.params.layout == FsmLayout::kPerAxis ? axis : 0;
 }
 
 void fill_fsm_outputs(const RoleModel& m, const RolePolicyState& s, RoleOutput& out) {
   const double window = m.window_ticks;
   for (int a = 0; a < 2; ++a) {
-    const RoleChannel& c = s.channel[channel_of_axis(m, a)];
+    const auto ai = static_cast<std::size_t>(a);
+    const RoleChannel& c = s.channel[channel_of_axis(m, ai)];
     const ForceThresholds th = channel_thresholds(m, c);
-    out.state[a] = c.state;
+    out.state[ai] = c.state;
     out.tau_low_N[a] = th.low_N;
     out.tau_high_N[a] = th.high_N;
     out.fraction_below[a] = c.window.below / window;
@@ -309,7 +312,8 @@ RoleOutput role_step(const RoleModel& m, RolePolicyState& s, const RoleInput& in
     fill_constant_outputs(m, out);
   } else {
     for (int ch = 0; ch < m.channels; ++ch) {
-      out.event[ch] = channel_step(m, s.channel[ch], force[ch], finite);
+      const auto i = static_cast<std::size_t>(ch);  // 0 <= ch < channels <= 2
+      out.event[i] = channel_step(m, s.channel[i], force[ch], finite);
     }
     fill_fsm_outputs(m, s, out);
   }

@@ -48,7 +48,7 @@ std::vector<RoleOutput> run(const RoleModel& m, RolePolicyState& s, int n, const
 // the first tick at or after `from` whose state on `axis` is `st`, or -1
 int first_tick(const std::vector<RoleOutput>& out, RoleState st, int axis = 0, int from = 0) {
   for (int t = from; t < static_cast<int>(out.size()); ++t) {
-    if (out[static_cast<std::size_t>(t)].state[axis] == st) return t;
+    if (out[static_cast<std::size_t>(t)].state[static_cast<std::size_t>(axis)] == st) return t;
   }
   return -1;
 }

@@ -1,6 +1,8 @@
 // The role policies and cues inside the servo step.
 #include <gtest/gtest.h>
 
+#include <cstddef>
+
 #include "game/app/batch_runner.h"
 #include "game/app/run_setup.h"
 #include "game/config.h"
@@ -41,8 +43,9 @@ TEST(ServoRoles, RelaxedHandHandsOverAndTheStiffnessFollowsNextTick) {
   const auto out = play(setup, 3000);
   int handover_tick = -1;
   for (int i = 0; i < 3000 && handover_tick < 0; ++i) {
-    for (int e = 0; e < out[i].event_count; ++e) {
-      if (out[i].events[e].type == EventType::kRoleExchange) handover_tick = i;
+    const TickOutput& o = out[static_cast<std::size_t>(i)];
+    for (int e = 0; e < o.event_count; ++e) {
+      if (o.events[static_cast<std::size_t>(e)].type == EventType::kRoleExchange) handover_tick = i;
     }
   }
   // a relaxed hand is below tau_L from the first tick: the first full

@@ -13,8 +13,13 @@ namespace {
 
 const std::string kSource = HB_SOURCE_DIR;
 
+// appended, not "'" + p.string() + "'": GCC 12's -Wrestrict false positive on
+// operator+(const char*, std::string&&) (the result is the same)
 std::string q(const std::filesystem::path& p) {
-  return "'" + p.string() + "'";
+  std::string quoted = "'";
+  quoted += p.string();
+  quoted += '\'';
+  return quoted;
 }
 
 // records with `stylus`, replays with the same options, compares the logs

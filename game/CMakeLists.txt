@@ -7,6 +7,7 @@ add_library(hb_game
   frame_state.cpp
   json_input.cpp
   level.cpp
+  measures.cpp
   model_params.cpp
   role_tables.cpp
   rules.cpp

@@ -9,6 +9,8 @@ add_library(hb_app
   interrupt.cpp
   log_csv.cpp
   log_reader.cpp
+  measure_command.cpp
+  measures_json.cpp
   option_values.cpp
   output_paths.cpp
   realtime_runner.cpp
@@ -17,6 +19,7 @@ add_library(hb_app
   replay_stylus.cpp
   run_command.cpp
   run_setup.cpp
+  sample_reader.cpp
   scenario.cpp
   stylus_script.cpp
   summary.cpp

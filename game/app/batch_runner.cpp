@@ -72,7 +72,10 @@ const char* to_string(RunEnd end) noexcept {
 
 void TickConsumer::consume(std::int64_t tick, const TickOutput& out) {
   if (outputs_.log != nullptr) outputs_.log->write(out.sample);
+  if (outputs_.force_statistics != nullptr)
+    haptics::calibration_add(*outputs_.force_statistics, out.sample.f_hip_N);
   tally_tick(out.sample, tally_);
+  measurer_.add_sample(out.sample);
   for (int e = 0; e < out.event_count; ++e) {
     const Event& event = out.events[static_cast<std::size_t>(e)];
     if (outputs_.events != nullptr) outputs_.events->write(event);
@@ -80,6 +83,7 @@ void TickConsumer::consume(std::int64_t tick, const TickOutput& out) {
       outputs_.video->on_message(event.t_s, to_string(event.message));
     }
     record(params_, event, stats_.trials, tally_);
+    if (measurer_.add_event(event, out.sample)) stats_.trials.back().measures = measurer_.last();
   }
   if (outputs_.video != nullptr && outputs_.video->wants(tick)) {
     outputs_.video->on_tick(tick, frame_state_of(out.sample));

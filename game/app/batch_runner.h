@@ -11,6 +11,7 @@
 #include "game/app/device_io.h"
 #include "game/app/event_log.h"
 #include "game/app/log_csv.h"
+#include "game/measures.h"
 #include "game/servo.h"
 
 namespace hb::game::app {
@@ -28,6 +29,8 @@ struct TrialRecord {
   std::array<std::array<double, 4>, 2> time_in_state_s{};
   // share of the trial's time in which the human's control level exceeded the robot's
   double human_control_share = 0.0;
+  // every measure of the trial (game/measures.h, docs/measures.md)
+  TrialMeasures measures;
 };
 
 // what a trial's ticks add up to, kept by the runner between trial ends
@@ -79,7 +82,10 @@ RunStats run_batch(const ServoParams& params, ServoState& state, const DeviceIo&
 class TickConsumer {
  public:
   TickConsumer(const ServoParams& params, const RunOutputs& outputs, RunStats& stats)
-      : params_(params), outputs_(outputs), stats_(stats) {}
+      : params_(params),
+        outputs_(outputs),
+        stats_(stats),
+        measurer_(make_measures_params(params.rules, params.model.negotiation.dt_s)) {}
   void consume(std::int64_t tick, const TickOutput& out);
   // a run that fails records why in its events before it ends
   void note_failure(double t_s, const std::string& reason);
@@ -89,6 +95,7 @@ class TickConsumer {
   RunOutputs outputs_;
   RunStats& stats_;
   TrialTally tally_;
+  TrialMeasurer measurer_;
 };
 
 }  // namespace hb::game::app

@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "game/app/measure_command.h"
 #include "game/app/render_command.h"
 #include "game/app/run_command.h"
 #include "game/app/scenario.h"
@@ -73,6 +74,8 @@ int run_cli(int argc, char** argv) {
   add_run_options(*run, run_options);
   RenderOptions render_options;
   CLI::App* render = add_render(app, render_options);
+  MeasureChoices measure_options;
+  CLI::App* measure = add_measure_command(app, measure_options);
   std::vector<std::string> scenarios;
   CLI::App* scenario = app.add_subcommand("scenario", "play scenario files and check them");
   scenario->add_option("files", scenarios, "scenario files (docs/scenarios.md)")->required();
@@ -90,6 +93,7 @@ int run_cli(int argc, char** argv) {
     }
     if (scenario->parsed()) return run_scenarios(scenarios);
     if (render->parsed()) return do_render(render_options, *render);
+    if (measure->parsed()) return measure_recorded_run(measure_options);
   } catch (const InputError& e) {
     std::fprintf(stderr, "hapticboard: %s\n", e.what());
     return kExitBadInput;

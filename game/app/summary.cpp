@@ -1,6 +1,7 @@
 #include "game/app/summary.h"
 
 #include "game/app/atomic_file.h"
+#include "game/app/measures_json.h"
 
 namespace hb::game::app {
 
@@ -17,25 +18,7 @@ nlohmann::json summary_json(const RunChoices& choices, const RunSetup& setup,
   // the largest |F_HIP| of the run: the device range check of L222 (0-4 N)
   s["max_force_felt_N"] = stats.max_render_force_N;
   s["trials"] = nlohmann::json::array();
-  for (const TrialRecord& t : stats.trials) {
-    nlohmann::json r;
-    r["trial"] = t.trial;
-    r["completion_time_s"] = t.completion_time_s;
-    r["faults"] = t.faults;
-    r["target_order"] = t.target_order;
-    r["message"] = to_string(t.message);
-    r["calibration"] = t.calibration;
-    r["role_exchanges"] = t.role_exchanges;
-    for (std::size_t axis = 0; axis < 2; ++axis) {
-      nlohmann::json states;
-      for (std::size_t st = 0; st < 4; ++st) {
-        states[std::string("S").append(std::to_string(st + 1))] = t.time_in_state_s[axis][st];
-      }
-      r["time_in_state_s"][axis == 0 ? "x" : "z"] = states;
-    }
-    r["human_control_share"] = t.human_control_share;
-    s["trials"].push_back(r);
-  }
+  for (const TrialRecord& t : stats.trials) s["trials"].push_back(trial_json(t));
   return s;
 }
 

@@ -1,4 +1,5 @@
-hb_add_test(game_test SOURCES config_test.cpp rules_test.cpp level_test.cpp LIBS hb_game)
+hb_add_test(game_test SOURCES config_test.cpp rules_test.cpp level_test.cpp measures_test.cpp
+  LIBS hb_game)
 # the servo's behaviour, runs set up and played through the application
 hb_add_test(servo_test SOURCES model_behaviour_test.cpp servo_roles_test.cpp LIBS hb_app)
 hb_add_test(simulated_play_test SOURCES simulated_play_test.cpp LIBS hb_app LABELS player)

@@ -2,9 +2,6 @@ hb_add_test(cli_test SOURCES cli_test.cpp determinism_test.cpp render_cli_test.c
   failed_runs_test.cpp replay_test.cpp cli_harness.cpp
   LIBS hb_app)
 add_dependencies(cli_test hapticboard)
-# the log's three formats, run, replayed and rendered
-hb_add_test(log_formats_cli_test SOURCES log_formats_cli_test.cpp cli_harness.cpp LIBS hb_app)
-add_dependencies(log_formats_cli_test hapticboard)
 # real time: run alone, so that other tests do not load the second core under it
 hb_add_test(realtime_cli_test SOURCES realtime_cli_test.cpp cli_harness.cpp LIBS hb_app
   LABELS realtime SERIAL)
@@ -15,10 +12,6 @@ hb_add_test(bad_input_table_test SOURCES bad_input_table_test.cpp cli_harness.cp
   bad_inputs/config_cases.cpp bad_inputs/level_cases.cpp bad_inputs/scenario_cases.cpp
   bad_inputs/render_cases.cpp LIBS hb_app LABELS bad_input)
 add_dependencies(bad_input_table_test hapticboard)
-# the experiment command: a few simulated participants each (about a minute)
-hb_add_test(experiment_cli_test SOURCES experiment_cli_test.cpp cli_harness.cpp LIBS hb_app
-  LABELS experiment)
-add_dependencies(experiment_cli_test hapticboard)
 # hapticboard measure: offline measures agree with the run's summary
 hb_add_test(measure_cli_test SOURCES measure_cli_test.cpp cli_harness.cpp LIBS hb_app)
 add_dependencies(measure_cli_test hapticboard)

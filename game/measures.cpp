@@ -179,8 +179,8 @@ void TrialMeasurer::add_rectangle(const Sample& s) noexcept {
   const double felt = s.f_hip_N.norm();
   felt_force_sum_N_ += felt;
   open_.felt_force_max_N = std::max(open_.felt_force_max_N, felt);
-  const auto bin = static_cast<std::size_t>(std::min(
-      std::floor(felt / kFeltForceBin_N), static_cast<double>(kFeltForceBins - 1)));
+  const auto bin = static_cast<std::size_t>(
+      std::min(std::floor(felt / kFeltForceBin_N), static_cast<double>(kFeltForceBins - 1)));
   ++felt_force_bins_[bin];
   const double opposing = s.f_hip_N.dot(s.f_cip_N);
   if (opposing < 0.0) {

@@ -65,8 +65,8 @@ int state_of(const nlohmann::json& j, const char* name, const std::string& path,
 }
 
 Message message_of(const std::string& s, const std::string& path, int line) {
-  for (const Message m : {Message::kGoodJob, Message::kMuchBetter, Message::kExcellent,
-                          Message::kYouCanDoBetter}) {
+  for (const Message m :
+       {Message::kGoodJob, Message::kMuchBetter, Message::kExcellent, Message::kYouCanDoBetter}) {
     if (s == to_string(m)) return m;
   }
   bad(path, line, "text", "unknown message " + quote(s));

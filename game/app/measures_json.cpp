@@ -4,12 +4,8 @@ namespace hb::game::app {
 namespace {
 
 nlohmann::json control_point_json(const ControlPoint& c) {
-  return {{"t", c.t_s},
-          {"action", c.took ? "took" : "handed"},
-          {"x", c.ball_u.x()},
-          {"z", c.ball_u.y()},
-          {"place", to_string(c.place)},
-          {"index", c.index}};
+  return {{"t", c.t_s},        {"action", c.took ? "took" : "handed"}, {"x", c.ball_u.x()},
+          {"z", c.ball_u.y()}, {"place", to_string(c.place)},          {"index", c.index}};
 }
 
 void add_control_points(const TrialMeasures& m, nlohmann::json& r) {

@@ -122,7 +122,8 @@ std::vector<Bound> bind_columns(std::string_view header, const std::string& path
 double parse_value(std::string_view field, const LogColumn& c, int line, const std::string& path) {
   if (c.present != nullptr && trim(field).empty()) return c.empty_value;
   double v = 0.0;
-  if (!parse_finite(field, v)) throw InputError(path, line, c.name, "not a number: " + quote(field));
+  if (!parse_finite(field, v))
+    throw InputError(path, line, c.name, "not a number: " + quote(field));
   if (c.whole && (v != std::floor(v) || v < c.min || v > c.max)) {
     throw InputError(path, line, c.name, "not a whole number in range: " + quote(field));
   }

@@ -120,8 +120,7 @@ TEST(MeasureCli, MissingEventsAndABadFormatAreRefused) {
   write_file(dir / "log.csv", "t\n0\n");
   Result r = run_hapticboard("measure " + q(dir / "log.csv"));
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("events.jsonl: --events: no events file beside the log"),
-            std::string::npos)
+  EXPECT_NE(r.err.find("events.jsonl: --events: no events file beside the log"), std::string::npos)
       << r.err;
   r = run_hapticboard("measure " + q(dir / "log.csv") + " --format xml");
   EXPECT_EQ(r.status, 2);

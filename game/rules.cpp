@@ -270,11 +270,12 @@ void derive_rules_constants(RulesParams& p) {
 }
 
 RulesParams make_rules_params(const Level& level, const ModelParams& model, int trials,
-                              std::uint64_t seed) {
+                              std::uint64_t seed, int first_order) {
   if (static_cast<int>(level.cylinders.size()) > kMaxTargets) {
     throw std::invalid_argument("cylinders: at most " + std::to_string(kMaxTargets) + " targets");
   }
   if (trials < 0) throw std::invalid_argument("--trials: must be >= 0");
+  if (first_order < 0) throw std::invalid_argument("first order: must be >= 0");
   RulesParams p;
   p.version = level.version;
   p.targets = level.cylinders;
@@ -286,7 +287,7 @@ RulesParams make_rules_params(const Level& level, const ModelParams& model, int 
   p.ball_radius_u = model.board.ball_radius_u;
   p.trials = trials;
   const int n_orders = trials > 0 ? trials : kUnlimitedOrders;
-  for (int t = 0; t < n_orders; ++t) p.orders.push_back(trial_order(level, t, seed));
+  for (int t = 0; t < n_orders; ++t) p.orders.push_back(trial_order(level, first_order + t, seed));
   derive_rules_constants(p);
   return p;
 }

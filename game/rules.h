@@ -119,7 +119,7 @@ struct RulesOutput {
 // and the reach radius come from `model` after the config is applied; throws
 // std::invalid_argument naming the field on bad values
 RulesParams make_rules_params(const Level& level, const ModelParams& model, int trials,
-                              std::uint64_t seed);
+                              std::uint64_t seed, int first_order = 0);
 
 // the per-tick constants (count_ticks); call again after changing params;
 // throws std::invalid_argument naming the field

@@ -6,6 +6,9 @@ add_library(hb_app
   cli.cpp
   device_io.cpp
   event_log.cpp
+  experiment_command.cpp
+  experiment_design.cpp
+  experiment_rows.cpp
   interrupt.cpp
   log_csv.cpp
   log_reader.cpp
@@ -25,6 +28,7 @@ add_library(hb_app
   summary.cpp
   video_output.cpp)
 hb_room(hb_app game/app)
+target_compile_definitions(hb_app PRIVATE HB_VERSION="${PROJECT_VERSION}")
 # CLI11 is the command line's alone
 target_link_libraries(hb_app PUBLIC hb_game PRIVATE CLI11::CLI11 hb_warnings)
 

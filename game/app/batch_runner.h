@@ -65,6 +65,9 @@ struct RunOutputs {
   CsvLog* log = nullptr;
   EventLog* events = nullptr;
   VideoOutput* video = nullptr;
+  // the force statistics of every tick's F_HIP (an experiment's practice
+  // game, whose statistics seed later thresholds; docs/experiments.md)
+  haptics::ForceCalibration* force_statistics = nullptr;
 };
 
 struct RunLimits {

@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "game/app/experiment_command.h"
 #include "game/app/measure_command.h"
 #include "game/app/render_command.h"
 #include "game/app/run_command.h"
@@ -74,6 +75,10 @@ int run_cli(int argc, char** argv) {
   add_run_options(*run, run_options);
   RenderOptions render_options;
   CLI::App* render = add_render(app, render_options);
+  ExperimentOptions experiment_options;
+  CLI::App* experiment = app.add_subcommand(
+      "experiment", "a study of the thesis's protocols with simulated participants");
+  add_experiment_options(*experiment, experiment_options);
   MeasureChoices measure_options;
   CLI::App* measure = add_measure_command(app, measure_options);
   std::vector<std::string> scenarios;
@@ -94,6 +99,10 @@ int run_cli(int argc, char** argv) {
     if (scenario->parsed()) return run_scenarios(scenarios);
     if (render->parsed()) return do_render(render_options, *render);
     if (measure->parsed()) return measure_recorded_run(measure_options);
+    if (experiment->parsed()) {
+      given_options(*experiment);  // refuses empty values
+      return do_experiment(experiment_options);
+    }
   } catch (const InputError& e) {
     std::fprintf(stderr, "hapticboard: %s\n", e.what());
     return kExitBadInput;

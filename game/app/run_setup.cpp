@@ -46,7 +46,7 @@ RunSetup make_run_setup(const RunChoices& c, const ConfigOverrides& more) {
   take_board(m.board, setup.level);
   try {
     const int games = games_for_trials(setup.params.condition, c.trials);
-    setup.params.rules = make_rules_params(setup.level, m, games, c.seed);
+    setup.params.rules = make_rules_params(setup.level, m, games, c.seed, c.first_order);
   } catch (const std::invalid_argument& e) {
     throw InputError(level_path, 0, "", e.what());
   }

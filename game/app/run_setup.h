@@ -27,6 +27,9 @@ struct RunChoices {
   std::optional<std::pair<double, double>> thresholds;  // --thresholds LOW,HIGH
   bool practice = false;                                // --practice
   std::string persona = "novice";                       // --persona, for --stylus simulated
+  // the level's target orders start at this trial index (an experiment's
+  // later blocks of a condition; docs/experiments.md)
+  int first_order = 0;
 };
 
 struct RunSetup {

@@ -15,3 +15,7 @@ add_dependencies(bad_input_table_test hapticboard)
 # hapticboard measure: offline measures agree with the run's summary
 hb_add_test(measure_cli_test SOURCES measure_cli_test.cpp cli_harness.cpp LIBS hb_app)
 add_dependencies(measure_cli_test hapticboard)
+# the experiment command: a few simulated participants each (about a minute)
+hb_add_test(experiment_cli_test SOURCES experiment_cli_test.cpp cli_harness.cpp LIBS hb_app
+  LABELS experiment)
+add_dependencies(experiment_cli_test hapticboard)

@@ -1,0 +1,30 @@
+#pragma once
+// `hapticboard experiment`: a study of the thesis's protocols (exp1, exp2)
+// with simulated participants, one folder per participant, a manifest, and
+// one tidy CSV of every trial (DIR/trials.csv). Design: docs/experiments.md.
+
+#include <cstdint>
+#include <string>
+
+namespace CLI {
+class App;
+}
+
+namespace hb::game::app {
+
+struct ExperimentOptions {
+  std::string design;  // exp1 or exp2
+  std::string subjects = "1";
+  std::string out_dir;
+  std::string seed = "1";
+  std::string jobs = "1";
+  std::string persona = "novice";
+  bool resume = false;
+};
+
+void add_experiment_options(CLI::App& app, ExperimentOptions& o);
+
+// runs the study; throws InputError on bad options; returns the exit status
+int do_experiment(const ExperimentOptions& o);
+
+}  // namespace hb::game::app

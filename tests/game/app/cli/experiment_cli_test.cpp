@@ -1,0 +1,109 @@
+// `hapticboard experiment` as a user runs it: the tidy CSV and the folders,
+// the same bytes whatever the number of jobs, a resumed study equal to an
+// uninterrupted one, and the protocol's structure seen in what it wrote.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_harness.h"
+
+namespace hb::test {
+namespace {
+
+std::string q(const std::filesystem::path& p) {
+  std::string s = "'";
+  s.append(p.string()).append("'");
+  return s;
+}
+
+std::size_t lines_of(const std::string& text) {
+  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+}
+
+std::size_t count_of(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+const char* kExp2 = "experiment --design exp2 --subjects 2 --seed 7 --out ";
+
+TEST(ExperimentCli, Exp2WritesOneRowPerTrialAndTheSameBytesWithOneOrTwoJobs) {
+  const auto dir = fresh_dir("exp2_jobs");
+  const Result one = run_hapticboard(kExp2 + q(dir / "one") + " --jobs 1");
+  ASSERT_EQ(one.status, 0) << one.err;
+  const Result two = run_hapticboard(kExp2 + q(dir / "two") + " --jobs 2");
+  ASSERT_EQ(two.status, 0) << two.err;
+  const std::string csv = read_file(dir / "one" / "trials.csv");
+  // per participant: 1 practice + 3 x 5 evaluation + 3 post-evaluation trials
+  EXPECT_EQ(lines_of(csv), 1u + 2u * 19u);
+  EXPECT_EQ(csv.rfind("subject,design,order,condition,phase,trial,", 0), 0u) << csv.substr(0, 80);
+  EXPECT_EQ(count_of(csv, ",VHC,post,6,"), 2u);
+  EXPECT_EQ(csv, read_file(dir / "two" / "trials.csv"));
+  // the manifest names every participant with its parameters
+  const auto m = nlohmann::json::parse(read_file(dir / "one" / "manifest.json"));
+  ASSERT_EQ(m["participants"].size(), 2u);
+  EXPECT_EQ(m["participants"][1]["order"], "EC-VHC-RE");
+  EXPECT_NE(m["participants"][0]["player"]["kp_N_per_u"],
+            m["participants"][1]["player"]["kp_N_per_u"]);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ExperimentCli, AnInterruptedStudyResumesToTheSameTrials) {
+  const auto dir = fresh_dir("exp2_resume");
+  ASSERT_EQ(run_hapticboard(kExp2 + q(dir / "whole")).status, 0);
+  const int pid = spawn_hapticboard(kExp2 + q(dir / "cut"));
+  ::usleep(4 * 1000 * 1000);
+  ::kill(pid, SIGINT);
+  EXPECT_EQ(wait_exit_status(pid), 130);
+  EXPECT_FALSE(std::filesystem::exists(dir / "cut" / "trials.csv"));
+  const Result resumed = run_hapticboard(kExp2 + q(dir / "cut") + " --resume");
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_EQ(read_file(dir / "cut" / "trials.csv"), read_file(dir / "whole" / "trials.csv"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ExperimentCli, Exp1PlaysACalibrationGameBeforeEachBlockOfRoleExchange) {
+  const auto dir = fresh_dir("exp1");
+  const Result r = run_hapticboard("experiment --design exp1 --out " + q(dir / "s"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string csv = read_file(dir / "s" / "trials.csv");
+  EXPECT_EQ(lines_of(csv), 1u + 45u);
+  EXPECT_EQ(count_of(csv, ",RE,evaluation,"), 15u);
+  EXPECT_EQ(count_of(csv, ",RE,evaluation,15,"), 1u);
+  // each RE block's run sets its thresholds from its first game
+  for (const char* block : {"b01", "b02", "b03", "b04", "b05", "b06", "b07", "b08", "b09"}) {
+    for (const auto& e : std::filesystem::directory_iterator(dir / "s" / "s001")) {
+      const std::string name = e.path().filename().string();
+      if (name.rfind(block, 0) != 0 || name.find(".events.jsonl") == std::string::npos) continue;
+      const std::size_t calibrations = count_of(read_file(e.path()), "\"type\":\"calibration\"");
+      EXPECT_EQ(calibrations, name.find("_RE.") != std::string::npos ? 1u : 0u) << name;
+    }
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ExperimentCli, RefusesBadOptionsAndANonEmptyFolder) {
+  const auto dir = fresh_dir("exp_bad");
+  EXPECT_EQ(run_hapticboard("experiment --design exp3 --out " + q(dir / "a")).status, 2);
+  EXPECT_EQ(run_hapticboard("experiment --design exp2 --subjects 0 --out " + q(dir / "a")).status,
+            2);
+  EXPECT_EQ(run_hapticboard("experiment --design exp2 --jobs x --out " + q(dir / "a")).status, 2);
+  EXPECT_FALSE(std::filesystem::exists(dir / "a"));
+  std::filesystem::create_directories(dir / "b");
+  write_file(dir / "b" / "x.txt", "mine");
+  const Result r = run_hapticboard("experiment --design exp2 --out " + q(dir / "b"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("not empty"), std::string::npos) << r.err;
+  EXPECT_EQ(run_hapticboard("experiment --design exp2 --resume --out " + q(dir / "c")).status, 2);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace hb::test

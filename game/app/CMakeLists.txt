@@ -11,7 +11,12 @@ add_library(hb_app
   experiment_rows.cpp
   interrupt.cpp
   log_csv.cpp
+  log_format.cpp
+  log_h5.cpp
   log_reader.cpp
+  log_source.cpp
+  log_writer.cpp
+  log_zst.cpp
   measure_command.cpp
   measures_json.cpp
   option_values.cpp
@@ -29,8 +34,12 @@ add_library(hb_app
   video_output.cpp)
 hb_room(hb_app game/app)
 target_compile_definitions(hb_app PRIVATE HB_VERSION="${PROJECT_VERSION}")
-# CLI11 is the command line's alone
-target_link_libraries(hb_app PUBLIC hb_game PRIVATE CLI11::CLI11 hb_warnings)
+# CLI11 is the command line's alone; zstd and HDF5 the logs' (.csv.zst, .h5)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
+target_link_libraries(hb_app PUBLIC hb_game
+  PRIVATE CLI11::CLI11 PkgConfig::ZSTD PkgConfig::HDF5 hb_warnings)
 
 add_executable(hapticboard main.cpp)
 target_link_libraries(hapticboard PRIVATE hb_app hb_warnings)

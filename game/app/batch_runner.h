@@ -10,7 +10,7 @@
 
 #include "game/app/device_io.h"
 #include "game/app/event_log.h"
-#include "game/app/log_csv.h"
+#include "game/app/log_writer.h"
 #include "game/measures.h"
 #include "game/servo.h"
 
@@ -62,7 +62,7 @@ struct RunStats {
 class VideoOutput;
 
 struct RunOutputs {
-  CsvLog* log = nullptr;
+  LogWriter* log = nullptr;
   EventLog* events = nullptr;
   VideoOutput* video = nullptr;
   // the force statistics of every tick's F_HIP (an experiment's practice

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "game/app/atomic_file.h"
+#include "game/app/log_writer.h"
 #include "game/frame_state.h"
 #include "game/servo.h"
 
@@ -17,6 +18,8 @@ namespace hb::game::app {
 // (read_frame_states) reads back by name, so the two cannot drift
 struct LogColumn {
   const char* name;
+  // as docs/log-format.md gives it; "" for a count or index
+  const char* unit;
   double (*value)(const Sample&);
   // a column that may be empty: whether it has a value at this tick; an
   // empty field reads back as `empty_value`
@@ -40,15 +43,15 @@ std::string log_header();
 // one row, without the newline, into `buffer`; returns the characters written
 std::size_t format_log_row(const Sample& s, char* buffer, std::size_t size) noexcept;
 
-class CsvLog {
+class CsvLog final : public LogWriter {
  public:
   explicit CsvLog(std::string path);
   // formats into a preallocated buffer and hands it to a buffered FILE
-  void write(const Sample& s) noexcept;
+  void write(const Sample& s) noexcept override;
   // the last line of the log of a run that did not end as asked (max time,
   // failure, interrupt): "# run ended: REASON at t = T s" (docs/log-format.md)
-  void mark_end(const char* reason, double t_s);
-  void commit() { file_.commit(); }
+  void mark_end(const char* reason, double t_s) override;
+  void commit() override { file_.commit(); }
 
  private:
   AtomicFile file_;

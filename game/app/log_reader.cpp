@@ -4,6 +4,7 @@
 #include <unordered_map>
 
 #include "game/app/log_csv.h"
+#include "game/app/log_source.h"
 #include "game/input_error.h"
 #include "game/text_file.h"
 
@@ -57,7 +58,7 @@ FrameState parse_row(const std::vector<std::string_view>& f, const std::vector<F
 }  // namespace
 
 std::vector<FrameState> read_frame_states(const std::string& path) {
-  const std::string text = read_text_file(path);
+  const std::string text = read_log_text(path);
   const auto lines = split(text, '\n');
   if (trim(lines.front()).empty()) throw InputError(path, 1, "header", "empty log");
   const auto cols = frame_columns(lines.front(), path);

@@ -14,7 +14,8 @@
 #include "game/app/event_log.h"
 #include "game/app/exit_status.h"
 #include "game/app/interrupt.h"
-#include "game/app/log_csv.h"
+#include "game/app/log_format.h"
+#include "game/app/log_writer.h"
 #include "game/app/option_values.h"
 #include "game/app/output_paths.h"
 #include "game/app/realtime_runner.h"
@@ -85,7 +86,7 @@ RunLimits limits_of(const RunOptions& o, const ServoParams& p) {
 }
 
 struct Outputs {
-  std::optional<CsvLog> log;
+  std::unique_ptr<LogWriter> log;
   std::optional<EventLog> events;
   std::optional<AtomicFile> summary;
   std::optional<VideoOutput> video;
@@ -248,6 +249,7 @@ void check_paths(const RunOptions& o, const RunSetup& setup) {
   if (!o.choices.config_path.empty()) {
     inputs.push_back({"--config", o.choices.config_path, PathKind::kFile});
   }
+  if (!o.log.empty()) checked_log_format(o.log, "--log");
   std::vector<NamedPath> outputs;
   for (const auto& [option, path] : {std::pair{"--log", o.log},
                                      {"--events", o.events},
@@ -271,10 +273,11 @@ void open_outputs(const RunOptions& o, const RunSetup& setup, Outputs& out) {
        {std::pair{"--log", o.log}, {"--events", o.events}, {"--summary", o.summary}}) {
     if (!path.empty()) create_parent_folders({option, path, PathKind::kFile});
   }
-  if (!o.log.empty()) out.log.emplace(o.log);
+  const nlohmann::json record = run_record(o, setup);
+  if (!o.log.empty()) out.log = open_log(o.log, record);
   if (!o.events.empty()) out.events.emplace(o.events);
   if (!o.summary.empty()) out.summary.emplace(o.summary);
-  if (out.events) out.events->write(run_record(o, setup));
+  if (out.events) out.events->write(record);
 }
 
 bool ended_as_asked(RunEnd end) {
@@ -383,7 +386,9 @@ void add_run_options(CLI::App& run, RunOptions& o) {
   run.add_option("--config", o.choices.config_path,
                  "JSON file overriding model parameters (docs/config.md; default none)")
       ->type_name("PATH");
-  run.add_option("--log", o.log, "write the 1 kHz log to this CSV file (default none)")
+  run.add_option("--log", o.log,
+                 "write the 1 kHz log to this file: .csv, .csv.zst (zstd) or .h5 (HDF5; "
+                 "docs/log-format.md; default none)")
       ->type_name("PATH");
   run.add_option("--events", o.events, "write the events to this JSON Lines file (default none)")
       ->type_name("PATH");
@@ -451,7 +456,7 @@ int do_run(RunOptions& o) {
   open_outputs(o, setup, out);
   ServoState state(setup.params);
   const auto start = std::chrono::steady_clock::now();
-  const RunOutputs outputs{out.log ? &*out.log : nullptr, out.events ? &*out.events : nullptr,
+  const RunOutputs outputs{out.log.get(), out.events ? &*out.events : nullptr,
                            out.video ? &*out.video : nullptr};
   const RunStats stats = play(o, setup, state, device, limits, outputs, rt);
   close_outputs(o, setup, stats, rt, device, out);

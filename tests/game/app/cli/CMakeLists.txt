@@ -2,6 +2,9 @@ hb_add_test(cli_test SOURCES cli_test.cpp determinism_test.cpp render_cli_test.c
   failed_runs_test.cpp replay_test.cpp cli_harness.cpp
   LIBS hb_app)
 add_dependencies(cli_test hapticboard)
+# the log's three formats, run, replayed and rendered
+hb_add_test(log_formats_cli_test SOURCES log_formats_cli_test.cpp cli_harness.cpp LIBS hb_app)
+add_dependencies(log_formats_cli_test hapticboard)
 # real time: run alone, so that other tests do not load the second core under it
 hb_add_test(realtime_cli_test SOURCES realtime_cli_test.cpp cli_harness.cpp LIBS hb_app
   LABELS realtime SERIAL)

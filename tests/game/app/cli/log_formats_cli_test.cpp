@@ -1,0 +1,237 @@
+// The log's three formats as a user meets them (docs/log-format.md): the same
+// run logged as .csv, .csv.zst and .h5 replays the same bytes and renders the
+// same frames; an interrupted .csv.zst still reads and ends with its mark;
+// h5py reads the .h5 (skipped when h5py is missing); bad extensions and
+// broken files are refused with exit 2, naming the file.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <fstream>
+
+#include "cli_harness.h"
+
+namespace hb::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string quoted(const fs::path& p) {
+  std::string q(1, '\'');
+  q.append(p.string()).append(1, '\'');
+  return q;
+}
+
+// the modified game under VHC with the simulated player: countdowns (an
+// empty field at most ticks), cues, role changes all show in the log
+const char* kRun = "run --stylus simulated --condition VHC --seed 7 --duration 12 ";
+const char* kFormats[] = {"log.csv", "log.csv.zst", "log.h5"};
+
+void record_three_formats(const fs::path& dir) {
+  for (const char* name : kFormats) {
+    const Result r = run_hapticboard(std::string(kRun) + "--log " + quoted(dir / name) +
+                                     " --events " + quoted(dir / (std::string(name) + ".jsonl")));
+    ASSERT_EQ(r.status, 0) << name << ": " << r.err;
+  }
+}
+
+TEST(LogFormats, EachFormatReplaysTheSameBytes) {
+  const auto dir = fresh_dir("log_formats_replay");
+  record_three_formats(dir);
+  const std::string csv = read_file(dir / "log.csv");
+  for (const char* name : kFormats) {
+    const fs::path again = dir / (std::string("replayed_") + name + ".csv");
+    const Result r =
+        run_hapticboard("run --stylus replay:" + quoted(dir / name) +
+                        " --condition VHC --seed 7 --duration 12 --log " + quoted(again));
+    ASSERT_EQ(r.status, 0) << name << ": " << r.err;
+    EXPECT_EQ(read_file(again), csv) << name;
+  }
+  fs::remove_all(dir);
+}
+
+std::vector<std::string> frames_of(const fs::path& folder) {
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(folder)) files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  std::vector<std::string> bytes;
+  for (const fs::path& f : files) bytes.push_back(read_file(f));
+  return bytes;
+}
+
+TEST(LogFormats, EachFormatRendersTheSameFrames) {
+  const auto dir = fresh_dir("log_formats_render");
+  record_three_formats(dir);
+  std::vector<std::vector<std::string>> frames;
+  for (const char* name : kFormats) {
+    const fs::path out = dir / (std::string("frames_") + name);
+    const Result r = run_hapticboard("render " + quoted(dir / name) + " --events " +
+                                     quoted(dir / "log.csv.jsonl") +
+                                     " --size 64x48 --fps 10 --overlay --frames " + quoted(out));
+    ASSERT_EQ(r.status, 0) << name << ": " << r.err;
+    frames.push_back(frames_of(out));
+  }
+  ASSERT_EQ(frames[0].size(), 120u);
+  EXPECT_TRUE(frames[1] == frames[0]) << "csv.zst frames differ from csv";
+  EXPECT_TRUE(frames[2] == frames[0]) << "h5 frames differ from csv";
+  fs::remove_all(dir);
+}
+
+std::string decompressed(const fs::path& zst) {
+  const fs::path text = zst.string() + ".txt";
+  const std::string cmd = "zstd -q -d -c " + quoted(zst) + " > " + quoted(text);
+  if (std::system(cmd.c_str()) != 0) return "zstd -d failed";
+  std::string s = read_file(text);
+  fs::remove(text);
+  return s;
+}
+
+std::string last_line(const std::string& text) {
+  const std::size_t end = text.find_last_not_of('\n');
+  const std::size_t start = text.rfind('\n', end);
+  return text.substr(start + 1, end - start);
+}
+
+TEST(LogFormats, AnInterruptedZstLogReadsAndEndsWithItsMark) {
+  const auto dir = fresh_dir("log_formats_interrupt");
+  const pid_t pid = spawn_hapticboard(
+      "run --stylus simulated --trials 200 --max-time 100000 --log " + quoted(dir / "log.csv.zst"));
+  ::usleep(1000 * 1000);
+  ::kill(pid, SIGINT);
+  ASSERT_EQ(wait_exit_status(pid), 130);
+  // whole rows, then the mark, in one complete zstd frame
+  const std::string text = decompressed(dir / "log.csv.zst");
+  EXPECT_EQ(last_line(text).rfind("# run ended: interrupted at t = ", 0), 0u) << last_line(text);
+  EXPECT_EQ(text.back(), '\n');
+  // and hapticboard's own readers take it
+  const Result replay = run_hapticboard("run --stylus replay:" + quoted(dir / "log.csv.zst") +
+                                        " --duration 0.5 --log " + quoted(dir / "again.csv"));
+  EXPECT_EQ(replay.status, 0) << replay.err;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    EXPECT_EQ(e.path().string().find(".part"), std::string::npos) << e.path();
+  }
+  fs::remove_all(dir);
+}
+
+TEST(LogFormats, AFailedRunsH5KeepsHowItEnded) {
+  const auto dir = fresh_dir("log_formats_h5_end");
+  const Result r = run_hapticboard("run --stylus simulated --trials 1 --max-time 2 --log " +
+                                   quoted(dir / "log.h5"));
+  ASSERT_EQ(r.status, 1) << r.err;
+  // the text the readers see is the CSV's: the mark last
+  const Result csv = run_hapticboard("run --stylus simulated --trials 1 --max-time 2 --log " +
+                                     quoted(dir / "log.csv"));
+  ASSERT_EQ(csv.status, 1) << csv.err;
+  const Result again =
+      run_hapticboard("run --stylus replay:" + quoted(dir / "log.h5") +
+                      " --trials 1 --max-time 2 --log " + quoted(dir / "again.csv"));
+  EXPECT_EQ(again.status, 1) << again.err;
+  EXPECT_EQ(read_file(dir / "again.csv"), read_file(dir / "log.csv"));
+  fs::remove_all(dir);
+}
+
+// the python3 that has h5py: PATH's, else Debian's own (a pyenv python3 on
+// PATH may lack Debian's python3-h5py)
+std::string python_with_h5py() {
+  for (const char* py : {"python3", "/usr/bin/python3"}) {
+    const std::string probe = std::string(py) + " -c 'import h5py' > /dev/null 2>&1";
+    if (std::system(probe.c_str()) == 0) return py;
+  }
+  return "";
+}
+
+TEST(LogFormats, H5pyReadsTheH5AsTheCsvReads) {
+  const std::string py = python_with_h5py();
+  if (py.empty())
+    GTEST_SKIP() << "python3 has no h5py (Debian: python3-h5py, scripts/install-deps)";
+  const auto dir = fresh_dir("log_formats_h5py");
+  record_three_formats(dir);
+  const fs::path script = dir / "check.py";
+  write_file(script, R"(import csv, math, sys, h5py
+path_h5, path_csv = sys.argv[1], sys.argv[2]
+with open(path_csv) as f:
+    rows = list(csv.reader(line for line in f if not line.startswith('#')))
+header, rows = rows[0], rows[1:]
+with h5py.File(path_h5, 'r') as f:
+    assert f.attrs['columns'].split(',') == header, 'columns attribute'
+    assert f.attrs['condition'] == 'VHC' and f.attrs['seed'] == 7, dict(f.attrs)
+    assert f.attrs['game'] == 'modified' and len(f.attrs['level_hash']) == 16
+    assert f['t'].attrs['unit'] == 's' and f['f_hip_x'].attrs['unit'] == 'N'
+    assert f['k_hn_x'].attrs['unit'] == 'N/u' and f['trial'].attrs['unit'] == ''
+    assert 'run_ended' not in f.attrs
+    for i, name in enumerate(header):
+        d = f[name]
+        assert d.dtype == 'float64' and d.shape == (len(rows),), name
+        assert d.compression == 'gzip' and d.shuffle and d.chunks is not None, name
+        values = d[:]
+        for r, v in zip(rows, values):
+            field = r[i]
+            if field == '':
+                assert math.isnan(v), (name, v)
+            else:
+                assert float(field) == v, (name, field, v)
+print('ok', len(rows))
+)");
+  const fs::path out = dir / "out.txt";
+  const std::string cmd = py + " " + quoted(script) + " " + quoted(dir / "log.h5") + " " +
+                          quoted(dir / "log.csv") + " > " + quoted(out) + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  EXPECT_EQ(status, 0) << read_file(out);
+  EXPECT_EQ(read_file(out), "ok 12000\n");
+  fs::remove_all(dir);
+}
+
+TEST(LogFormats, AnotherExtensionIsRefused) {
+  const auto dir = fresh_dir("log_formats_extension");
+  for (const char* name : {"log.txt", "log.zst", "log.hdf5", "log"}) {
+    const Result r = run_hapticboard(std::string(kRun) + "--log " + quoted(dir / name));
+    EXPECT_EQ(r.status, 2) << name;
+    EXPECT_NE(r.err.find((dir / name).string()), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("--log"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(".csv, .csv.zst or .h5"), std::string::npos) << r.err;
+  }
+  EXPECT_EQ(entries_in(dir), 0u);
+  fs::remove_all(dir);
+}
+
+void cut_to_half(const fs::path& p) {
+  fs::resize_file(p, fs::file_size(p) / 2);
+}
+
+// bytes of the file overwritten from its middle on
+void scribble(const fs::path& p) {
+  std::fstream f(p, std::ios::in | std::ios::out | std::ios::binary);
+  f.seekp(static_cast<std::streamoff>(fs::file_size(p) / 2));
+  const std::string junk(4096, '\x5a');
+  f.write(junk.data(), static_cast<std::streamsize>(junk.size()));
+}
+
+TEST(LogFormats, ABrokenZstOrH5IsRefusedNamingTheFile) {
+  const auto dir = fresh_dir("log_formats_broken");
+  record_three_formats(dir);
+  fs::copy_file(dir / "log.csv.zst", dir / "cut.csv.zst");
+  cut_to_half(dir / "cut.csv.zst");
+  fs::copy_file(dir / "log.h5", dir / "cut.h5");
+  cut_to_half(dir / "cut.h5");
+  fs::copy_file(dir / "log.h5", dir / "scribbled.h5");
+  scribble(dir / "scribbled.h5");
+  fs::copy_file(dir / "log.csv", dir / "text.h5");
+  fs::copy_file(dir / "log.csv", dir / "text.csv.zst");
+  for (const char* name : {"cut.csv.zst", "cut.h5", "scribbled.h5", "text.h5", "text.csv.zst"}) {
+    const Result render = run_hapticboard("render " + quoted(dir / name) + " --events " +
+                                          quoted(dir / "log.csv.jsonl") +
+                                          " --size 64x48 --frames " + quoted(dir / "frames"));
+    EXPECT_EQ(render.status, 2) << name << ": " << render.err;
+    EXPECT_NE(render.err.find((dir / name).string()), std::string::npos) << render.err;
+    const Result replay =
+        run_hapticboard("run --stylus replay:" + quoted(dir / name) + " --duration 1");
+    EXPECT_EQ(replay.status, 2) << name << ": " << replay.err;
+    EXPECT_NE(replay.err.find((dir / name).string()), std::string::npos) << replay.err;
+    EXPECT_FALSE(fs::exists(dir / "frames")) << name;
+  }
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace hb::test

@@ -1,0 +1,174 @@
+// The log's writers and their one reader source (game/app/log_writer.h,
+// log_source.h): the same samples written as .csv, .csv.zst and .h5 read
+// back as the same CSV text, so every reader gives the same results.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "game/app/log_csv.h"
+#include "game/app/log_reader.h"
+#include "game/app/log_source.h"
+#include "game/app/log_writer.h"
+#include "game/input_error.h"
+
+namespace hb::game {
+namespace {
+
+using namespace hb::game::app;
+namespace fs = std::filesystem;
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d =
+      fs::temp_directory_path() / ("hb_log_formats_" + name + "_" + std::to_string(getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string bytes_of(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// awkward numbers in every column kind: thirds, tiny and huge values, -0,
+// an empty countdown on odd ticks; more rows than two HDF5 chunks
+Sample sample_at(int k) {
+  Sample s;
+  s.t_s = k / 1000.0;
+  s.hip_u = {std::sin(k * 0.001) / 3.0, -2.0e-17 * k};
+  s.nip_u = {k * 0.1, -0.0};
+  s.ball_u = {1e300 / (k + 1), 6.02e23};
+  s.f_hip_N = {0.1 + 0.2 * k, std::cos(k * 0.37)};
+  s.game.trial = 1 + k / 7000;
+  s.game.target = k % 4;
+  s.game.countdown = k % 2 == 0 ? (k / 2) % 10 + 1 : -1;
+  s.roles.state = {static_cast<std::uint8_t>(1 + k % 4),
+                   static_cast<std::uint8_t>(1 + (k / 3) % 4)};
+  s.roles.icon_robot = (k % 500) / 500.0;
+  s.roles.icon_human = 1.0 - s.roles.icon_robot;
+  return s;
+}
+
+constexpr int kRows = 20000;
+
+// where two texts first differ, for the failure's message
+std::string first_difference(const std::string& a, const std::string& b) {
+  std::size_t i = 0;
+  while (i < a.size() && i < b.size() && a[i] == b[i]) ++i;
+  const std::size_t from = i < 80 ? 0 : i - 80;
+  // appended, not added: GCC 12 warns falsely (-Wrestrict) on "..." + string
+  std::string m("at byte ");
+  m.append(std::to_string(i)).append(":\n").append(a.substr(from, 160));
+  return m.append("\n---\n").append(b.substr(from, 160));
+}
+
+void write_log(const fs::path& path, const char* end_reason) {
+  const std::unique_ptr<LogWriter> log =
+      open_log(path.string(), {{"t", 0.0}, {"type", "run"}, {"seed", 7u}, {"condition", "VHC"}});
+  for (int k = 0; k < kRows; ++k) log->write(sample_at(k));
+  if (end_reason != nullptr) log->mark_end(end_reason, (kRows - 1) / 1000.0);
+  log->commit();
+}
+
+TEST(LogFormats, TheThreeFormatsReadAsTheSameCsvText) {
+  const fs::path dir = fresh_dir("same_text");
+  for (const char* reason : {static_cast<const char*>(nullptr), "interrupted"}) {
+    for (const char* name : {"a.csv", "a.csv.zst", "a.h5"}) write_log(dir / name, reason);
+    const std::string csv = bytes_of(dir / "a.csv");
+    ASSERT_GT(csv.size(), 1000000u);
+    EXPECT_EQ(read_log_text((dir / "a.csv").string()), csv);
+    for (const char* name : {"a.csv.zst", "a.h5"}) {
+      const std::string text = read_log_text((dir / name).string());
+      EXPECT_TRUE(text == csv) << name << " " << first_difference(text, csv);
+    }
+    EXPECT_EQ(csv.find("# run ended") != std::string::npos, reason != nullptr);
+  }
+  fs::remove_all(dir);
+}
+
+TEST(LogFormats, TheThreeFormatsGiveTheSameFrameStates) {
+  const fs::path dir = fresh_dir("same_frames");
+  for (const char* name : {"a.csv", "a.csv.zst", "a.h5"}) write_log(dir / name, "max_time");
+  const auto csv = read_frame_states((dir / "a.csv").string());
+  ASSERT_EQ(csv.size(), static_cast<std::size_t>(kRows));
+  for (const char* name : {"a.csv.zst", "a.h5"}) {
+    const auto other = read_frame_states((dir / name).string());
+    ASSERT_EQ(other.size(), csv.size()) << name;
+    for (std::size_t k = 0; k < csv.size(); ++k) {
+      ASSERT_EQ(other[k].t_s, csv[k].t_s) << name << " row " << k;
+      ASSERT_EQ(other[k].hip_u, csv[k].hip_u) << name << " row " << k;
+      ASSERT_EQ(other[k].ball_u, csv[k].ball_u) << name << " row " << k;
+      ASSERT_EQ(other[k].countdown, csv[k].countdown) << name << " row " << k;
+      ASSERT_EQ(other[k].role_z, csv[k].role_z) << name << " row " << k;
+      ASSERT_EQ(other[k].icon_robot, csv[k].icon_robot) << name << " row " << k;
+    }
+  }
+  fs::remove_all(dir);
+}
+
+TEST(LogFormats, AnUncommittedLogLeavesNothing) {
+  const fs::path dir = fresh_dir("uncommitted");
+  for (const char* name : {"a.csv", "a.csv.zst", "a.h5"}) {
+    const std::unique_ptr<LogWriter> log = open_log((dir / name).string(), {});
+    for (int k = 0; k < 10000; ++k) log->write(sample_at(k));
+  }
+  EXPECT_TRUE(fs::is_empty(dir));
+  fs::remove_all(dir);
+}
+
+TEST(LogFormats, AnotherExtensionIsRefusedNamingThePath) {
+  for (const char* path : {"/tmp/x.txt", "/tmp/x.zst", "/tmp/x.hdf5", "/tmp/x.csv.gz"}) {
+    try {
+      (void)open_log(path, {});
+      ADD_FAILURE() << path;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), path);
+      EXPECT_EQ(e.field(), "--log");
+    }
+  }
+  EXPECT_FALSE(fs::exists("/tmp/x.txt"));
+}
+
+// a broken file is one line naming it, the field when there is one
+void expect_refused(const fs::path& path, const std::string& reason_part) {
+  try {
+    (void)read_frame_states(path.string());
+    ADD_FAILURE() << path << " was read";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), path.string());
+    EXPECT_NE(e.reason().find(reason_part), std::string::npos) << e.what();
+  }
+}
+
+TEST(LogFormats, ATruncatedZstIsRefused) {
+  const fs::path dir = fresh_dir("truncated_zst");
+  write_log(dir / "a.csv.zst", nullptr);
+  fs::resize_file(dir / "a.csv.zst", fs::file_size(dir / "a.csv.zst") - 100);
+  expect_refused(dir / "a.csv.zst", "truncated");
+  std::ofstream(dir / "plain.csv.zst") << "t,hip_x\n0,1\n";
+  expect_refused(dir / "plain.csv.zst", "not a zstd stream");
+  std::ofstream(dir / "empty.csv.zst");
+  expect_refused(dir / "empty.csv.zst", "truncated");
+  fs::remove_all(dir);
+}
+
+TEST(LogFormats, ACorruptOrForeignH5IsRefused) {
+  const fs::path dir = fresh_dir("corrupt_h5");
+  write_log(dir / "a.h5", nullptr);
+  fs::copy_file(dir / "a.h5", dir / "cut.h5");
+  fs::resize_file(dir / "cut.h5", fs::file_size(dir / "a.h5") / 2);
+  expect_refused(dir / "cut.h5", "");
+  std::ofstream(dir / "text.h5") << "t,hip_x\n0,1\n";
+  expect_refused(dir / "text.h5", "not an HDF5 file");
+  expect_refused(dir / "missing.h5", "cannot open");
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace hb::game

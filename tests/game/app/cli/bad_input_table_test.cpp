@@ -27,12 +27,6 @@ std::vector<BadCase> all_cases() {
   return all;
 }
 
-std::string quoted(const std::filesystem::path& p) {
-  std::string q(1, '\'');
-  q.append(p.string()).append(1, '\'');
-  return q;
-}
-
 // @NAME -> the quoted path of NAME in `dir`, {src} -> the source tree,
 // {bin} -> the hapticboard binary
 std::string expand(const std::string& text, const std::filesystem::path& dir, bool quote) {

@@ -20,6 +20,12 @@ std::filesystem::path fresh_dir(const std::string& name) {
   return dir;
 }
 
+std::string quoted(const std::filesystem::path& path) {
+  std::string q(1, '\'');
+  q.append(path.string()).append(1, '\'');
+  return q;
+}
+
 void write_file(const std::filesystem::path& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
 }

@@ -24,6 +24,9 @@ int spawn_hapticboard(const std::string& args);
 // waits for a spawned run; its exit status, or -1 when a signal killed it
 int wait_exit_status(int pid);
 
+// a path in single quotes, for a shell fragment
+std::string quoted(const std::filesystem::path& path);
+
 void write_file(const std::filesystem::path& path, const std::string& text);
 std::string read_file(const std::filesystem::path& path);
 

@@ -15,12 +15,8 @@ class BadInput : public ::testing::Test {
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
 
-  // quoted for the shell (built by appending: GCC 12 warns on "'" + string)
-  std::string path(const std::string& name) const {
-    std::string quoted(1, '\'');
-    quoted.append((dir_ / name).string()).append(1, '\'');
-    return quoted;
-  }
+  // quoted for the shell
+  std::string path(const std::string& name) const { return quoted(dir_ / name); }
 
   // runs with a log into dir_/out/; expects exit 2, one line containing
   // every piece of `expected`, and nothing in dir_/out/

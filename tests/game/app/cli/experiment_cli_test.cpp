@@ -16,12 +16,6 @@
 namespace hb::test {
 namespace {
 
-std::string q(const std::filesystem::path& p) {
-  std::string s = "'";
-  s.append(p.string()).append("'");
-  return s;
-}
-
 std::size_t lines_of(const std::string& text) {
   return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
 }
@@ -36,9 +30,9 @@ const char* kExp2 = "experiment --design exp2 --subjects 2 --seed 7 --out ";
 
 TEST(ExperimentCli, Exp2WritesOneRowPerTrialAndTheSameBytesWithOneOrTwoJobs) {
   const auto dir = fresh_dir("exp2_jobs");
-  const Result one = run_hapticboard(kExp2 + q(dir / "one") + " --jobs 1");
+  const Result one = run_hapticboard(kExp2 + quoted(dir / "one") + " --jobs 1");
   ASSERT_EQ(one.status, 0) << one.err;
-  const Result two = run_hapticboard(kExp2 + q(dir / "two") + " --jobs 2");
+  const Result two = run_hapticboard(kExp2 + quoted(dir / "two") + " --jobs 2");
   ASSERT_EQ(two.status, 0) << two.err;
   const std::string csv = read_file(dir / "one" / "trials.csv");
   // per participant: 1 practice + 3 x 5 evaluation + 3 post-evaluation trials
@@ -57,13 +51,13 @@ TEST(ExperimentCli, Exp2WritesOneRowPerTrialAndTheSameBytesWithOneOrTwoJobs) {
 
 TEST(ExperimentCli, AnInterruptedStudyResumesToTheSameTrials) {
   const auto dir = fresh_dir("exp2_resume");
-  ASSERT_EQ(run_hapticboard(kExp2 + q(dir / "whole")).status, 0);
-  const int pid = spawn_hapticboard(kExp2 + q(dir / "cut"));
+  ASSERT_EQ(run_hapticboard(kExp2 + quoted(dir / "whole")).status, 0);
+  const int pid = spawn_hapticboard(kExp2 + quoted(dir / "cut"));
   ::usleep(4 * 1000 * 1000);
   ::kill(pid, SIGINT);
   EXPECT_EQ(wait_exit_status(pid), 130);
   EXPECT_FALSE(std::filesystem::exists(dir / "cut" / "trials.csv"));
-  const Result resumed = run_hapticboard(kExp2 + q(dir / "cut") + " --resume");
+  const Result resumed = run_hapticboard(kExp2 + quoted(dir / "cut") + " --resume");
   ASSERT_EQ(resumed.status, 0) << resumed.err;
   EXPECT_EQ(read_file(dir / "cut" / "trials.csv"), read_file(dir / "whole" / "trials.csv"));
   std::filesystem::remove_all(dir);
@@ -71,7 +65,7 @@ TEST(ExperimentCli, AnInterruptedStudyResumesToTheSameTrials) {
 
 TEST(ExperimentCli, Exp1PlaysACalibrationGameBeforeEachBlockOfRoleExchange) {
   const auto dir = fresh_dir("exp1");
-  const Result r = run_hapticboard("experiment --design exp1 --out " + q(dir / "s"));
+  const Result r = run_hapticboard("experiment --design exp1 --out " + quoted(dir / "s"));
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string csv = read_file(dir / "s" / "trials.csv");
   EXPECT_EQ(lines_of(csv), 1u + 45u);
@@ -91,17 +85,20 @@ TEST(ExperimentCli, Exp1PlaysACalibrationGameBeforeEachBlockOfRoleExchange) {
 
 TEST(ExperimentCli, RefusesBadOptionsAndANonEmptyFolder) {
   const auto dir = fresh_dir("exp_bad");
-  EXPECT_EQ(run_hapticboard("experiment --design exp3 --out " + q(dir / "a")).status, 2);
-  EXPECT_EQ(run_hapticboard("experiment --design exp2 --subjects 0 --out " + q(dir / "a")).status,
+  EXPECT_EQ(run_hapticboard("experiment --design exp3 --out " + quoted(dir / "a")).status, 2);
+  EXPECT_EQ(
+      run_hapticboard("experiment --design exp2 --subjects 0 --out " + quoted(dir / "a")).status,
+      2);
+  EXPECT_EQ(run_hapticboard("experiment --design exp2 --jobs x --out " + quoted(dir / "a")).status,
             2);
-  EXPECT_EQ(run_hapticboard("experiment --design exp2 --jobs x --out " + q(dir / "a")).status, 2);
   EXPECT_FALSE(std::filesystem::exists(dir / "a"));
   std::filesystem::create_directories(dir / "b");
   write_file(dir / "b" / "x.txt", "mine");
-  const Result r = run_hapticboard("experiment --design exp2 --out " + q(dir / "b"));
+  const Result r = run_hapticboard("experiment --design exp2 --out " + quoted(dir / "b"));
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("not empty"), std::string::npos) << r.err;
-  EXPECT_EQ(run_hapticboard("experiment --design exp2 --resume --out " + q(dir / "c")).status, 2);
+  EXPECT_EQ(run_hapticboard("experiment --design exp2 --resume --out " + quoted(dir / "c")).status,
+            2);
   std::filesystem::remove_all(dir);
 }
 

@@ -13,12 +13,6 @@
 namespace hb::test {
 namespace {
 
-std::string quoted(const std::filesystem::path& p) {
-  std::string q(1, '\'');
-  q.append(p.string()).append(1, '\'');
-  return q;
-}
-
 std::string last_line(const std::string& text) {
   const std::size_t end = text.find_last_not_of('\n');
   const std::size_t start = text.rfind('\n', end);

@@ -18,16 +18,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string q(const fs::path& p) {
-  return std::string("'").append(p.string()).append("'");
-}
-
 // one short recorded run: log, events and summary in `dir`
 void record_run(const fs::path& dir, const std::string& game, const std::string& condition) {
-  const Result r = run_hapticboard("run --game " + game + " --condition " + condition +
-                                   " --trials 1 --stylus simulated --seed 5 --log " +
-                                   q(dir / "log.csv") + " --events " + q(dir / "events.jsonl") +
-                                   " --summary " + q(dir / "summary.json"));
+  const Result r = run_hapticboard(
+      "run --game " + game + " --condition " + condition +
+      " --trials 1 --stylus simulated --seed 5 --log " + quoted(dir / "log.csv") + " --events " +
+      quoted(dir / "events.jsonl") + " --summary " + quoted(dir / "summary.json"));
   ASSERT_EQ(r.status, 0) << r.err;
 }
 
@@ -56,7 +52,7 @@ TEST_P(MeasureAgrees, WithTheSummaryToTheLastDigit) {
   const fs::path dir = fresh_dir(std::string("measure_") + game + "_" + condition);
   record_run(dir, game, condition);
   const nlohmann::json summary = nlohmann::json::parse(read_file(dir / "summary.json"));
-  const Result json = run_hapticboard("measure " + q(dir / "log.csv") + " --format json");
+  const Result json = run_hapticboard("measure " + quoted(dir / "log.csv") + " --format json");
   ASSERT_EQ(json.status, 0) << json.err;
   const std::vector<nlohmann::json> trials = json_lines(json.out);
   ASSERT_EQ(trials.size(), summary["trials"].size());
@@ -71,8 +67,8 @@ TEST_P(MeasureAgrees, WithTheSummaryToTheLastDigit) {
   EXPECT_GT(t["felt_force_max_N"].get<double>(), 0.0);
   EXPECT_LE(t["felt_force_p95_N"].get<double>(), t["felt_force_max_N"].get<double>());
   // the CSV's cells are the JSON's numbers, printed alike
-  const Result csv = run_hapticboard("measure " + q(dir / "log.csv") + " --events " +
-                                     q(dir / "events.jsonl") + " --format csv");
+  const Result csv = run_hapticboard("measure " + quoted(dir / "log.csv") + " --events " +
+                                     quoted(dir / "events.jsonl") + " --format csv");
   ASSERT_EQ(csv.status, 0) << csv.err;
   std::istringstream in(csv.out);
   std::string header;
@@ -107,7 +103,7 @@ TEST(MeasureCli, ABadFieldOfTheLogIsOneLineNamingFileLineAndColumn) {
   const auto second = log.find('\n', log.find('\n') + 1) + 1;
   log.replace(second, log.find(',', second) - second, "oops");
   write_file(dir / "log.csv", log);
-  const Result r = run_hapticboard("measure " + q(dir / "log.csv"));
+  const Result r = run_hapticboard("measure " + quoted(dir / "log.csv"));
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("log.csv:3: t: not a number: 'oops'"), std::string::npos) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1);
@@ -118,11 +114,11 @@ TEST(MeasureCli, ABadFieldOfTheLogIsOneLineNamingFileLineAndColumn) {
 TEST(MeasureCli, MissingEventsAndABadFormatAreRefused) {
   const fs::path dir = fresh_dir("measure_refused");
   write_file(dir / "log.csv", "t\n0\n");
-  Result r = run_hapticboard("measure " + q(dir / "log.csv"));
+  Result r = run_hapticboard("measure " + quoted(dir / "log.csv"));
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("events.jsonl: --events: no events file beside the log"), std::string::npos)
       << r.err;
-  r = run_hapticboard("measure " + q(dir / "log.csv") + " --format xml");
+  r = run_hapticboard("measure " + quoted(dir / "log.csv") + " --format xml");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("--format: expected csv or json, not 'xml'"), std::string::npos) << r.err;
   fs::remove_all(dir);

@@ -19,12 +19,6 @@ namespace {
 
 const std::string kSource = HB_SOURCE_DIR;
 
-std::string quoted(const std::filesystem::path& p) {
-  std::string q(1, '\'');
-  q.append(p.string()).append(1, '\'');
-  return q;
-}
-
 // the rows of a log, without its header and its end mark
 std::size_t rows_of(const std::string& csv) {
   const auto lines = static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n'));

@@ -11,12 +11,6 @@ namespace {
 
 const std::string kSource = HB_SOURCE_DIR;
 
-std::string quoted(const std::filesystem::path& p) {
-  std::string q(1, '\'');
-  q.append(p.string()).append(1, '\'');
-  return q;
-}
-
 std::string short_run(const std::filesystem::path& dir) {
   return "run --stylus simulated --persona expert --condition VHC --duration 2 --size 320x180 "
          "--log " +

@@ -14,23 +14,15 @@ namespace {
 const std::string kSource = HB_SOURCE_DIR;
 
 // appended, not "'" + p.string() + "'": GCC 12's -Wrestrict false positive on
-// operator+(const char*, std::string&&) (the result is the same)
-std::string q(const std::filesystem::path& p) {
-  std::string quoted = "'";
-  quoted += p.string();
-  quoted += '\'';
-  return quoted;
-}
-
 // records with `stylus`, replays with the same options, compares the logs
 void expect_replay_matches(const std::string& name, const std::string& stylus,
                            const std::string& options) {
   const auto dir = fresh_dir("replay_" + name);
   const Result rec =
-      run_hapticboard("run --stylus " + stylus + " " + options + " --log " + q(dir / "a.csv"));
+      run_hapticboard("run --stylus " + stylus + " " + options + " --log " + quoted(dir / "a.csv"));
   ASSERT_EQ(rec.status, 0) << rec.err;
-  const Result rep = run_hapticboard("run --stylus replay:" + q(dir / "a.csv") + " " + options +
-                                     " --log " + q(dir / "b.csv"));
+  const Result rep = run_hapticboard("run --stylus replay:" + quoted(dir / "a.csv") + " " +
+                                     options + " --log " + quoted(dir / "b.csv"));
   ASSERT_EQ(rep.status, 0) << rep.err;
   const std::string a = read_file(dir / "a.csv");
   EXPECT_GT(a.size(), 100000u) << name;
@@ -54,11 +46,11 @@ TEST(Replay, AReplayUnderOtherOptionsGivesAnotherLog) {
   const auto dir = fresh_dir("replay_other");
   const std::string opts = "--game modified --condition RE --trials 1";
   ASSERT_EQ(
-      run_hapticboard("run --stylus simulated " + opts + " --seed 5 --log " + q(dir / "a.csv"))
+      run_hapticboard("run --stylus simulated " + opts + " --seed 5 --log " + quoted(dir / "a.csv"))
           .status,
       0);
-  const Result r = run_hapticboard("run --stylus replay:" + q(dir / "a.csv") + " " + opts +
-                                   " --condition EC --seed 5 --log " + q(dir / "b.csv"));
+  const Result r = run_hapticboard("run --stylus replay:" + quoted(dir / "a.csv") + " " + opts +
+                                   " --condition EC --seed 5 --log " + quoted(dir / "b.csv"));
   EXPECT_NE(read_file(dir / "a.csv"), read_file(dir / "b.csv")) << r.err;
   std::filesystem::remove_all(dir);
 }
@@ -67,11 +59,12 @@ TEST(Replay, AReplayUnderOtherOptionsGivesAnotherLog) {
 // keeps what was played and says why
 TEST(Replay, ALogShorterThanTheRunEndsItAsAFailure) {
   const auto dir = fresh_dir("replay_short");
-  ASSERT_EQ(run_hapticboard("run --stylus simulated --duration 2 --log " + q(dir / "a.csv")).status,
-            0);
+  ASSERT_EQ(
+      run_hapticboard("run --stylus simulated --duration 2 --log " + quoted(dir / "a.csv")).status,
+      0);
   const Result r =
-      run_hapticboard("run --stylus replay:" + q(dir / "a.csv") + " --duration 3 --log " +
-                      q(dir / "b.csv") + " --events " + q(dir / "e.jsonl"));
+      run_hapticboard("run --stylus replay:" + quoted(dir / "a.csv") + " --duration 3 --log " +
+                      quoted(dir / "b.csv") + " --events " + quoted(dir / "e.jsonl"));
   EXPECT_EQ(r.status, 1) << r.err;
   const std::string b = read_file(dir / "b.csv");
   EXPECT_NE(b.find("# run ended: failure at t = 1.999 s"), std::string::npos) << b.substr(0, 200);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "game/app/log_csv.h"
+#include "game/app/log_source.h"
 #include "game/frame_state.h"
 #include "game/input_error.h"
 #include "game/text_file.h"
@@ -138,7 +139,8 @@ bool sample_reader_knows(std::string_view column) noexcept {
 
 void read_samples(const std::string& path,
                   const std::function<void(const Sample&, int line)>& each) {
-  const std::string text = read_text_file(path);
+  // .csv, .csv.zst or .h5, as the CSV text (docs/log-format.md)
+  const std::string text = read_log_text(path);
   const auto lines = split(text, '\n');
   if (trim(lines.front()).empty()) throw InputError(path, 1, "header", "empty log");
   const auto cols = bind_columns(lines.front(), path);

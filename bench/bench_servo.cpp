@@ -1,13 +1,16 @@
-// The cost of one servo step, with and without the CSV log, against the bare
-// Box2D step of the same world; and a whole 60 s run with its log.
+// The cost of one servo step, with and without the log (CSV, CSV.zst, HDF5),
+// against the bare Box2D step of the same world; and a whole 60 s run with
+// its log, and the log's size.
 // Method and figures: docs/performance.md.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <filesystem>
+#include <memory>
 #include <numbers>
 
 #include "game/app/batch_runner.h"
+#include "game/app/log_writer.h"
 #include "game/app/run_setup.h"
 #include "haptics/scripted_stylus.h"
 
@@ -63,30 +66,64 @@ void BM_ServoStep(benchmark::State& st) {
 }
 BENCHMARK(BM_ServoStep);
 
-void BM_ServoStepWithLog(benchmark::State& st) {
+// one benchmark per log format (docs/log-format.md): the writer is chosen by
+// the extension, as `--log PATH` chooses it
+void servo_step_with_log(benchmark::State& st, const char* name) {
   const ServoParams sp = bench_params();
   const ModelParams& p = sp.model;
   ServoState state(sp);
   haptics::ScriptedStylus stylus(circling_hand(), p.hand, p.negotiation.dt_s, {0, 0});
   // never committed: the temporary file is removed when the log goes away
-  CsvLog log(temp_log("hb_bench_step.csv"));
-  for (auto _ : st) log.write(play_tick(sp, state, {&stylus, nullptr}).sample);
+  const std::unique_ptr<LogWriter> log = open_log(temp_log(name), {});
+  for (auto _ : st) log->write(play_tick(sp, state, {&stylus, nullptr}).sample);
+}
+
+void BM_ServoStepWithLog(benchmark::State& st) {
+  servo_step_with_log(st, "hb_bench_step.csv");
 }
 BENCHMARK(BM_ServoStepWithLog);
 
-void BM_Run60sWithLog(benchmark::State& st) {
+void BM_ServoStepWithLogZst(benchmark::State& st) {
+  servo_step_with_log(st, "hb_bench_step.csv.zst");
+}
+BENCHMARK(BM_ServoStepWithLogZst);
+
+void BM_ServoStepWithLogH5(benchmark::State& st) {
+  servo_step_with_log(st, "hb_bench_step.h5");
+}
+BENCHMARK(BM_ServoStepWithLogH5);
+
+// a whole minute of simulated play with its log committed; the counter
+// "log_bytes" is the file's size: the bytes per minute of each format
+void run_60s_with_log(benchmark::State& st, const char* name) {
   const ServoParams sp = bench_params();
   const ModelParams& p = sp.model;
+  const std::string path = temp_log(name);
   for (auto _ : st) {
     ServoState state(sp);
     haptics::ScriptedStylus stylus(circling_hand(), p.hand, p.negotiation.dt_s, {0, 0});
-    CsvLog log(temp_log("hb_bench_run.csv"));
-    run_batch(sp, state, {&stylus, nullptr}, {60000, false}, {&log, nullptr});
-    log.commit();
+    const std::unique_ptr<LogWriter> log = open_log(path, {{"type", "run"}});
+    run_batch(sp, state, {&stylus, nullptr}, {60000, false}, {log.get(), nullptr});
+    log->commit();
   }
-  std::filesystem::remove(temp_log("hb_bench_run.csv"));
+  st.counters["log_bytes"] = static_cast<double>(std::filesystem::file_size(path));
+  std::filesystem::remove(path);
+}
+
+void BM_Run60sWithLog(benchmark::State& st) {
+  run_60s_with_log(st, "hb_bench_run.csv");
 }
 BENCHMARK(BM_Run60sWithLog)->Unit(benchmark::kMillisecond);
+
+void BM_Run60sWithLogZst(benchmark::State& st) {
+  run_60s_with_log(st, "hb_bench_run.csv.zst");
+}
+BENCHMARK(BM_Run60sWithLogZst)->Unit(benchmark::kMillisecond);
+
+void BM_Run60sWithLogH5(benchmark::State& st) {
+  run_60s_with_log(st, "hb_bench_run.h5");
+}
+BENCHMARK(BM_Run60sWithLogH5)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace hb::game

@@ -11,9 +11,12 @@
 namespace hb::game::app {
 namespace {
 
-// zstd's default: the measured 3.3x on this log; higher levels
-// cost more per tick than the 5 us budget leaves (docs/performance.md)
-constexpr int kZstdLevel = 3;
+// level 1: with the worker thread it is both smaller and cheaper here than
+// the default 3 (docs/performance.md: 9.6 against 11.0 MB a minute)
+constexpr int kZstdLevel = 1;
+// one worker: the second core of the 2-core machine; the servo's own core
+// stays free in real time (docs/realtime.md)
+constexpr int kZstdWorkers = 1;
 // text compressed at a time: a few hundred rows, so a call to zstd is rare
 // and its fixed cost is spread over many ticks
 constexpr std::size_t kTextBufferBytes = 256 * 1024;
@@ -30,6 +33,9 @@ ZstdCsvLog::ZstdCsvLog(std::string path)
       packed_(ZSTD_compressBound(kTextBufferBytes)) {
   if (cctx_ == nullptr) throw std::runtime_error(file_.path() + ": cannot start zstd");
   ZSTD_CCtx_setParameter(cctx_, ZSTD_c_compressionLevel, kZstdLevel);
+  // compressed on zstd's own worker thread, off the tick's: the tick only
+  // formats and copies its row (0 if this libzstd has no threads)
+  ZSTD_CCtx_setParameter(cctx_, ZSTD_c_nbWorkers, kZstdWorkers);
   append(log_header() + "\n");
   // the first call sizes zstd's workspace, so no row's call allocates
   compress(Flush::kContinue);

@@ -17,12 +17,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string quoted(const fs::path& p) {
-  std::string q(1, '\'');
-  q.append(p.string()).append(1, '\'');
-  return q;
-}
-
 // the modified game under VHC with the simulated player: countdowns (an
 // empty field at most ticks), cues, role changes all show in the log
 const char* kRun = "run --stylus simulated --condition VHC --seed 7 --duration 12 ";

@@ -249,7 +249,6 @@ void check_paths(const RunOptions& o, const RunSetup& setup) {
   if (!o.choices.config_path.empty()) {
     inputs.push_back({"--config", o.choices.config_path, PathKind::kFile});
   }
-  if (!o.log.empty()) checked_log_format(o.log, "--log");
   std::vector<NamedPath> outputs;
   for (const auto& [option, path] : {std::pair{"--log", o.log},
                                      {"--events", o.events},
@@ -261,6 +260,8 @@ void check_paths(const RunOptions& o, const RunSetup& setup) {
     outputs.push_back({"--frames", o.video.frames_dir, PathKind::kFolder});
   }
   check_output_paths(inputs, outputs);
+  // after the clashes: "is the same file as" says more than a wrong extension
+  if (!o.log.empty()) checked_log_format(o.log, "--log");
 }
 
 // outputs are opened last: bad input before them leaves nothing behind

@@ -126,6 +126,9 @@ void open_study(const Study& s) {
     }
     return;
   }
+  if (fs::exists(s.dir) && !fs::is_directory(s.dir)) {
+    throw InputError(s.dir.string(), 0, "--out", "is an existing file; give a folder");
+  }
   if (fs::exists(s.dir) && !fs::is_empty(s.dir)) {
     throw InputError(s.dir.string(), 0, "--out",
                      "the folder is not empty: give a new one, or --resume");

@@ -13,7 +13,7 @@ add_dependencies(realtime_cli_test hapticboard)
 hb_add_test(bad_input_table_test SOURCES bad_input_table_test.cpp cli_harness.cpp
   bad_inputs/cli_option_cases.cpp bad_inputs/output_clash_cases.cpp bad_inputs/script_cases.cpp
   bad_inputs/config_cases.cpp bad_inputs/level_cases.cpp bad_inputs/scenario_cases.cpp
-  bad_inputs/render_cases.cpp LIBS hb_app LABELS bad_input)
+  bad_inputs/render_cases.cpp bad_inputs/study_cases.cpp LIBS hb_app LABELS bad_input)
 add_dependencies(bad_input_table_test hapticboard)
 # hapticboard measure: offline measures agree with the run's summary
 hb_add_test(measure_cli_test SOURCES measure_cli_test.cpp cli_harness.cpp LIBS hb_app)

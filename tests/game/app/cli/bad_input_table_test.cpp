@@ -21,7 +21,7 @@ constexpr std::size_t kMaxLineChars = 600;
 std::vector<BadCase> all_cases() {
   std::vector<BadCase> all;
   for (auto table : {cli_option_cases, output_clash_cases, script_cases, config_cases, level_cases,
-                     scenario_cases, render_cases}) {
+                     scenario_cases, render_cases, study_cases}) {
     for (BadCase& c : table()) all.push_back(std::move(c));
   }
   return all;

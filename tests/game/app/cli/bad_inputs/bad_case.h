@@ -49,5 +49,6 @@ std::vector<BadCase> config_cases();        // --config JSON
 std::vector<BadCase> level_cases();         // --level JSON
 std::vector<BadCase> scenario_cases();      // scenario files
 std::vector<BadCase> render_cases();        // render's log, events and level
+std::vector<BadCase> study_cases();         // experiment's options and folders, log formats
 
 }  // namespace hb::test

@@ -1,0 +1,75 @@
+// The options of experiment and measure, and the log formats: every value
+// out of its range, every name that is not one, every folder that cannot
+// hold a new study or resume an old one.
+#include "bad_case.h"
+
+namespace hb::test {
+namespace {
+
+const std::string kExp = "experiment --design exp2 --out @s ";
+
+void numbers(std::vector<BadCase>& out) {
+  const std::pair<const char*, const char*> subjects[] = {{"zero", "0"},     {"negative", "-1"},
+                                                          {"word", "many"},  {"fraction", "2.5"},
+                                                          {"huge", "10000"}, {"overflow", "1e999"}};
+  for (const auto& [id, v] : subjects)
+    out.push_back(
+        {std::string("exp_subjects_") + id, {}, kExp + "--subjects " + v, {"--subjects"}});
+  const std::pair<const char*, const char*> jobs[] = {
+      {"zero", "0"}, {"word", "all"}, {"huge", "257"}, {"negative", "-2"}};
+  for (const auto& [id, v] : jobs)
+    out.push_back({std::string("exp_jobs_") + id, {}, kExp + "--jobs " + v, {"--jobs"}});
+  out.push_back({"exp_seed_negative", {}, kExp + "--seed -1", {"--seed"}});
+  out.push_back({"exp_seed_word", {}, kExp + "--seed abc", {"--seed"}});
+}
+
+void names(std::vector<BadCase>& out) {
+  out.push_back({"exp_design_word", {}, "experiment --design exp3 --out @s", {"--design", "exp3"}});
+  out.push_back({"exp_design_empty", {}, "experiment --design '' --out @s", {"--design"}});
+  out.push_back({"exp_design_missing", {}, "experiment --out @s", {"--design"}});
+  out.push_back({"exp_out_missing", {}, "experiment --design exp1", {"--out"}});
+  out.push_back({"exp_persona_word", {}, kExp + "--persona wizard", {"--persona", "wizard"}});
+}
+
+void folders(std::vector<BadCase>& out) {
+  out.push_back({"exp_out_not_empty", {{"s/mine.txt", "mine"}}, kExp, {"--out", "not empty"}});
+  out.push_back({"exp_out_is_file", {{"s", "a file"}}, kExp, {"--out", "existing file"}});
+  out.push_back({"exp_resume_nothing", {}, kExp + "--resume", {"--resume", "no study"}});
+  out.push_back({"exp_resume_other_study",
+                 {{"s/manifest.json", "{\"design\": \"exp1\"}"}},
+                 kExp + "--resume",
+                 {"manifest.json", "another study"}});
+  out.push_back({"exp_resume_broken_manifest",
+                 {{"s/manifest.json", "{not json"}},
+                 kExp + "--resume",
+                 {"manifest.json", "another study"}});
+}
+
+void logs(std::vector<BadCase>& out) {
+  const char* exts[] = {"txt", "zst", "hdf5", "gz"};
+  for (const char* e : exts) {
+    out.push_back({std::string("log_extension_") + e,
+                   {},
+                   "run --stylus scripted:@ok.csv --duration 1 --log @log." + std::string(e),
+                   {"--log", std::string(".") + e}});
+  }
+  out.push_back({"log_zst_not_zstd",
+                 {{"l.csv.zst", "t,hip_x\n0,0\n"}},
+                 "render @l.csv.zst --frames @f",
+                 {"l.csv.zst"}});
+  out.push_back(
+      {"log_h5_not_hdf5", {{"l.h5", "not an hdf5 file"}}, "render @l.h5 --frames @f", {"l.h5"}});
+}
+
+}  // namespace
+
+std::vector<BadCase> study_cases() {
+  std::vector<BadCase> out;
+  numbers(out);
+  names(out);
+  folders(out);
+  logs(out);
+  return out;
+}
+
+}  // namespace hb::test

@@ -8,6 +8,7 @@ add_library(hb_app
   event_log.cpp
   experiment_command.cpp
   experiment_design.cpp
+  experiment_merge.cpp
   experiment_rows.cpp
   interrupt.cpp
   log_csv.cpp

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include "game/app/experiment_command.h"
+#include "game/app/experiment_merge.h"
 #include "game/app/measure_command.h"
 #include "game/app/render_command.h"
 #include "game/app/run_command.h"
@@ -79,6 +80,9 @@ int run_cli(int argc, char** argv) {
   CLI::App* experiment = app.add_subcommand(
       "experiment", "a study of the thesis's protocols with simulated participants");
   add_experiment_options(*experiment, experiment_options);
+  MergeOptions merge_options;
+  CLI::App* merge = app.add_subcommand("merge", "join the shards of an experiment");
+  add_merge_options(*merge, merge_options);
   MeasureChoices measure_options;
   CLI::App* measure = add_measure_command(app, measure_options);
   std::vector<std::string> scenarios;
@@ -99,6 +103,7 @@ int run_cli(int argc, char** argv) {
     if (scenario->parsed()) return run_scenarios(scenarios);
     if (render->parsed()) return do_render(render_options, *render);
     if (measure->parsed()) return measure_recorded_run(measure_options);
+    if (merge->parsed()) return do_merge(merge_options);
     if (experiment->parsed()) {
       given_options(*experiment);  // refuses empty values
       return do_experiment(experiment_options);

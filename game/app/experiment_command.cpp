@@ -51,7 +51,31 @@ struct Study {
   player::Persona persona = player::Persona::kNovice;
   fs::path dir;
   bool resume = false;
+  // this run plays the participants i with (i - 1) mod count == index - 1
+  int shard_index = 1;
+  int shard_count = 1;
 };
+
+bool in_shard(const Study& s, int subject) {
+  return (subject - 1) % s.shard_count == s.shard_index - 1;
+}
+
+int subjects_in_shard(const Study& s) {
+  int n = 0;
+  for (int i = 1; i <= s.subjects; ++i) n += in_shard(s, i) ? 1 : 0;
+  return n;
+}
+
+// --shard I/N, 1 <= I <= N
+void parse_shard(const std::string& text, Study& s) {
+  if (text.empty()) return;
+  const std::size_t slash = text.find('/');
+  if (slash == std::string::npos) {
+    throw InputError("", 0, "--shard", "expected I/N (the I-th of N parts), got " + quote(text));
+  }
+  s.shard_count = static_cast<int>(parse_whole(text.substr(slash + 1), "--shard", 1, kMaxSubjects));
+  s.shard_index = static_cast<int>(parse_whole(text.substr(0, slash), "--shard", 1, s.shard_count));
+}
 
 Study parse_study(const ExperimentOptions& o) {
   Study s;
@@ -71,6 +95,7 @@ Study parse_study(const ExperimentOptions& o) {
   if (o.out_dir.empty()) throw InputError("", 0, "--out", "give the study's folder");
   s.dir = o.out_dir;
   s.resume = o.resume;
+  parse_shard(o.shard, s);
   return s;
 }
 
@@ -103,6 +128,9 @@ json manifest_json(const Study& s) {
             {"design", to_string(s.design)}, {"seed", s.seed},
             {"subjects", s.subjects},        {"persona", player::to_string(s.persona)},
             {"stylus", "simulated"}};
+  // a shard says which part it is; hapticboard merge takes it out again
+  if (s.shard_count > 1)
+    m["shard"] = std::to_string(s.shard_index) + "/" + std::to_string(s.shard_count);
   m["participants"] = json::array();
   for (int i = 1; i <= s.subjects; ++i) {
     m["participants"].push_back(participant_json(s, plan_participant(s.design, i)));
@@ -322,8 +350,8 @@ class Progress {
       bar_.update(done_);
       return;
     }
-    std::fprintf(stderr, "participant %d of %d done (%d of %d): %zu trials, %.1f s simulated%s\n",
-                 subject, subjects_, done_, subjects_, r.rows.size(), r.simulated_s,
+    std::fprintf(stderr, "participant %d done (%d of %d): %zu trials, %.1f s simulated%s\n",
+                 subject, done_, subjects_, r.rows.size(), r.simulated_s,
                  r.interrupted ? ", interrupted" : "");
   }
   void finish() {
@@ -343,11 +371,12 @@ class Progress {
 std::vector<ParticipantResult> run_participants(const Study& s) {
   std::vector<ParticipantResult> results(static_cast<std::size_t>(s.subjects));
   std::atomic<int> next{1};
-  Progress progress(s.subjects);
+  Progress progress(subjects_in_shard(s));
   std::vector<InputError> errors;
   std::mutex error_mutex;
   const auto work = [&] {
     for (int i = next++; i <= s.subjects; i = next++) {
+      if (!in_shard(s, i)) continue;
       try {
         results[static_cast<std::size_t>(i - 1)] = run_participant(s, i);
         progress.done(i, results[static_cast<std::size_t>(i - 1)]);
@@ -379,6 +408,10 @@ void add_experiment_options(CLI::App& app, ExperimentOptions& o) {
   app.add_option("--persona", o.persona,
                  "the participants' persona: novice (default), expert, dominant, submissive, "
                  "unaware; each draws its own parameters from the seed");
+  app.add_option("--shard", o.shard,
+                 "I/N: play only the I-th of N disjoint parts of the participants (join the "
+                 "parts with hapticboard merge; docs/cluster.md)")
+      ->type_name("I/N");
   app.add_flag("--resume", o.resume, "go on with the study in --out at its first unplayed block");
 }
 
@@ -404,7 +437,7 @@ int do_experiment(const ExperimentOptions& o) {
   AtomicFile csv((s.dir / "trials.csv").string());
   csv.write(tidy_csv(rows));
   csv.commit();
-  std::printf("%zu trials of %d participants: %s\n", rows.size(), s.subjects,
+  std::printf("%zu trials of %d participants: %s\n", rows.size(), subjects_in_shard(s),
               (s.dir / "trials.csv").string().c_str());
   if (failed > 0) {
     std::fprintf(stderr, "hapticboard: %d blocks did not finish their trials in time\n", failed);

@@ -19,6 +19,7 @@ struct ExperimentOptions {
   std::string seed = "1";
   std::string jobs = "1";
   std::string persona = "novice";
+  std::string shard;  // I/N: the I-th of N disjoint parts of the participants
   bool resume = false;
 };
 

@@ -83,6 +83,39 @@ TEST(ExperimentCli, Exp1PlaysACalibrationGameBeforeEachBlockOfRoleExchange) {
   std::filesystem::remove_all(dir);
 }
 
+// the cluster's way (docs/cluster.md): the sbatch script run for shards 1 and
+// 2 by GNU parallel, as Slurm's array tasks would run it, then merge; the
+// merged folder is the unsharded study's, byte for byte
+TEST(ExperimentCli, ShardsRunByGnuParallelMergeIntoTheUnshardedStudy) {
+  const auto dir = fresh_dir("exp2_shards");
+  ASSERT_EQ(run_hapticboard(kExp2 + quoted(dir / "whole") + " --jobs 2").status, 0);
+  const std::string shards = "cd '" + std::string(HB_SOURCE_DIR) +
+                             "' && parallel --will-cite SLURM_ARRAY_TASK_ID={} "
+                             "SLURM_ARRAY_TASK_COUNT=2 SLURM_CPUS_PER_TASK=1 HAPTICBOARD='" +
+                             std::string(HB_BINARY) +
+                             "' bash scripts/cluster/experiment.sbatch exp2 2 7 " +
+                             quoted(dir / "study") + " ::: 1 2 > /dev/null 2>&1";
+  ASSERT_EQ(std::system(shards.c_str()), 0) << shards;
+  const Result merged =
+      run_hapticboard("merge --out " + quoted(dir / "merged") + " " +
+                      quoted(dir / "study" / "shard-2") + " " + quoted(dir / "study" / "shard-1"));
+  ASSERT_EQ(merged.status, 0) << merged.err;
+  EXPECT_EQ(read_file(dir / "merged" / "trials.csv"), read_file(dir / "whole" / "trials.csv"));
+  EXPECT_EQ(read_file(dir / "merged" / "manifest.json"),
+            read_file(dir / "whole" / "manifest.json"));
+  // one shard twice, or a shard missing, is not the study
+  EXPECT_EQ(
+      run_hapticboard("merge --out " + quoted(dir / "m2") + " " +
+                      quoted(dir / "study" / "shard-1") + " " + quoted(dir / "study" / "shard-1"))
+          .status,
+      2);
+  EXPECT_EQ(
+      run_hapticboard("merge --out " + quoted(dir / "m3") + " " + quoted(dir / "study" / "shard-1"))
+          .status,
+      2);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(ExperimentCli, RefusesBadOptionsAndANonEmptyFolder) {
   const auto dir = fresh_dir("exp_bad");
   EXPECT_EQ(run_hapticboard("experiment --design exp3 --out " + quoted(dir / "a")).status, 2);

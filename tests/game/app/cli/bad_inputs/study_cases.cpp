@@ -19,6 +19,10 @@ void numbers(std::vector<BadCase>& out) {
       {"zero", "0"}, {"word", "all"}, {"huge", "257"}, {"negative", "-2"}};
   for (const auto& [id, v] : jobs)
     out.push_back({std::string("exp_jobs_") + id, {}, kExp + "--jobs " + v, {"--jobs"}});
+  const std::pair<const char*, const char*> shards[] = {
+      {"no_slash", "2"}, {"zero", "0/2"}, {"over", "3/2"}, {"word", "a/b"}, {"none_of", "1/0"}};
+  for (const auto& [id, v] : shards)
+    out.push_back({std::string("exp_shard_") + id, {}, kExp + "--shard " + v, {"--shard"}});
   out.push_back({"exp_seed_negative", {}, kExp + "--seed -1", {"--seed"}});
   out.push_back({"exp_seed_word", {}, kExp + "--seed abc", {"--seed"}});
 }
@@ -45,6 +49,24 @@ void folders(std::vector<BadCase>& out) {
                  {"manifest.json", "another study"}});
 }
 
+// merge: folders that are not the finished shards of one study
+void merges(std::vector<BadCase>& out) {
+  out.push_back(
+      {"merge_no_study", {{"a/x.txt", "x"}}, "merge --out @m @a", {"manifest.json", "no study"}});
+  out.push_back({"merge_not_a_shard",
+                 {{"a/manifest.json", "{\"design\": \"exp2\"}"}},
+                 "merge --out @m @a",
+                 {"manifest.json", "not the manifest of a shard"}});
+  out.push_back({"merge_unfinished",
+                 {{"a/manifest.json", "{\"shard\": \"1/1\"}"}},
+                 "merge --out @m @a",
+                 {"trials.csv", "not finished"}});
+  out.push_back({"merge_part_missing",
+                 {{"a/manifest.json", "{\"shard\": \"1/2\"}"}, {"a/trials.csv", ""}},
+                 "merge --out @m @a",
+                 {"shard", "a part of 2, but 1 shards were given"}});
+}
+
 void logs(std::vector<BadCase>& out) {
   const char* exts[] = {"txt", "zst", "hdf5", "gz"};
   for (const char* e : exts) {
@@ -69,6 +91,7 @@ std::vector<BadCase> study_cases() {
   names(out);
   folders(out);
   logs(out);
+  merges(out);
   return out;
 }
 

@@ -150,7 +150,8 @@ const Frame& Renderer::draw(const Scene& scene, const Camera& camera) {
 void Renderer::draw_into(const Scene& scene, const Camera& camera, Frame& out) {
   assert(camera.width_px == width_px() && camera.height_px == height_px());
   assert(out.width_px == width_px() && out.height_px == height_px());
-  assert(out.rgb.size() == static_cast<std::size_t>(out.width_px) * out.height_px * 3);
+  assert(out.rgb.size() ==
+         static_cast<std::size_t>(out.width_px) * static_cast<std::size_t>(out.height_px) * 3);
   Impl& m = *impl_;
   auto t0 = Clock::now();
   m.gl.begin_frame();

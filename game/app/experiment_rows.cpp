@@ -123,13 +123,18 @@ std::string tidy_csv(const std::vector<Row>& rows) {
   std::vector<std::string> names;
   for (const auto& [key, v] : rows.front().items()) names.push_back(key);
   std::string out;
-  for (std::size_t i = 0; i < names.size(); ++i) out += (i ? "," : "") + names[i];
-  out += "\n";
+  // appended piece by piece (GCC 12 warns falsely on "," + std::string)
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) out += ',';
+    out += names[i];
+  }
+  out += '\n';
   for (const Row& r : rows) {
     for (std::size_t i = 0; i < names.size(); ++i) {
-      out += (i ? "," : "") + (r.contains(names[i]) ? csv_field(r[names[i]]) : std::string());
+      if (i > 0) out += ',';
+      if (r.contains(names[i])) out += csv_field(r[names[i]]);
     }
-    out += "\n";
+    out += '\n';
   }
   return out;
 }

@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <mutex>
 #include <optional>
@@ -21,6 +22,7 @@
 #include "game/app/experiment_rows.h"
 #include "game/app/interrupt.h"
 #include "game/app/option_values.h"
+#include "game/app/recorded_run.h"
 #include "game/app/run_setup.h"
 #include "game/app/summary.h"
 #include "game/input_error.h"
@@ -211,6 +213,7 @@ json block_record(const BlockRun& b, const RunChoices& c, const RunSetup& setup)
           {"type", "run"},
           {"game", to_string(setup.level.version)},
           {"level_file", fs::absolute(setup.level.source).lexically_normal().string()},
+          {"level_hash", file_hash(setup.level.source)},
           {"seed", c.seed},
           {"condition", c.condition},
           {"experiment",
@@ -372,7 +375,9 @@ std::vector<ParticipantResult> run_participants(const Study& s) {
   std::vector<ParticipantResult> results(static_cast<std::size_t>(s.subjects));
   std::atomic<int> next{1};
   Progress progress(subjects_in_shard(s));
-  std::vector<InputError> errors;
+  // the first error of any thread ends the study on the main thread (an
+  // exception leaving a thread would end the program without a word)
+  std::exception_ptr error;
   std::mutex error_mutex;
   const auto work = [&] {
     for (int i = next++; i <= s.subjects; i = next++) {
@@ -380,9 +385,9 @@ std::vector<ParticipantResult> run_participants(const Study& s) {
       try {
         results[static_cast<std::size_t>(i - 1)] = run_participant(s, i);
         progress.done(i, results[static_cast<std::size_t>(i - 1)]);
-      } catch (const InputError& e) {
+      } catch (...) {
         const std::lock_guard<std::mutex> lock(error_mutex);
-        errors.push_back(e);
+        if (!error) error = std::current_exception();
       }
     }
   };
@@ -391,7 +396,7 @@ std::vector<ParticipantResult> run_participants(const Study& s) {
     for (int j = 0; j < s.jobs; ++j) threads.emplace_back(work);
   }
   progress.finish();
-  if (!errors.empty()) throw errors.front();
+  if (error) std::rethrow_exception(error);
   return results;
 }
 

@@ -87,13 +87,7 @@ Study parse_study(const ExperimentOptions& o) {
   s.subjects = static_cast<int>(parse_whole(o.subjects, "--subjects", 1, kMaxSubjects));
   s.seed = parse_seed(o.seed, "--seed");
   s.jobs = static_cast<int>(parse_whole(o.jobs, "--jobs", 1, kMaxJobs));
-  const auto persona = player::parse_persona(o.persona);
-  if (!persona) {
-    throw InputError(
-        "", 0, "--persona",
-        "expected novice, expert, dominant, submissive or unaware, got " + quote(o.persona));
-  }
-  s.persona = *persona;
+  s.persona = persona_option(o.persona);
   if (o.out_dir.empty()) throw InputError("", 0, "--out", "give the study's folder");
   s.dir = o.out_dir;
   s.resume = o.resume;
@@ -207,24 +201,19 @@ std::unique_ptr<player::SimulatedPlayer> block_player(const BlockRun& b, const R
                                                    m.board.ball_start_u);
 }
 
+// the run's record, and where the block stands in the study
 json block_record(const BlockRun& b, const RunChoices& c, const RunSetup& setup) {
   const Block& k = b.plan.blocks[b.index];
-  return {{"t", 0.0},
-          {"type", "run"},
-          {"game", to_string(setup.level.version)},
-          {"level_file", fs::absolute(setup.level.source).lexically_normal().string()},
-          {"level_hash", file_hash(setup.level.source)},
-          {"seed", c.seed},
-          {"condition", c.condition},
-          {"experiment",
-           {{"design", to_string(b.study.design)},
-            {"subject", b.plan.subject},
-            {"block", b.index + 1},
-            {"phase", to_string(k.phase)},
-            {"first_trial", k.first_trial},
-            {"first_order", k.first_order},
-            {"break_before_s", k.break_before_s},
-            {"break_reason", k.break_reason}}}};
+  json r = run_record(c, setup);
+  r["experiment"] = {{"design", to_string(b.study.design)},
+                     {"subject", b.plan.subject},
+                     {"block", b.index + 1},
+                     {"phase", to_string(k.phase)},
+                     {"first_trial", k.first_trial},
+                     {"first_order", k.first_order},
+                     {"break_before_s", k.break_before_s},
+                     {"break_reason", k.break_reason}};
+  return r;
 }
 
 struct BlockOutcome {

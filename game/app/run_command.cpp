@@ -106,27 +106,6 @@ void check_video_extension(const std::string& path) {
                    "the encoder writes .mp4, .m4v, .mov or .mkv, not " + quote(ext));
 }
 
-// render may run from another folder
-std::string absolute_path(const std::string& path) {
-  return std::filesystem::absolute(path).lexically_normal().string();
-}
-
-// the first event says what was played, so that `render` can redraw it
-nlohmann::json run_record(const RunOptions& o, const RunSetup& setup) {
-  nlohmann::json r = {{"t", 0.0},
-                      {"type", "run"},
-                      {"game", to_string(setup.level.version)},
-                      {"level_file", absolute_path(setup.level.source)},
-                      {"level_hash", file_hash(setup.level.source)},
-                      {"seed", o.choices.seed},
-                      {"condition", o.choices.condition}};
-  if (!o.choices.config_path.empty()) {
-    r["config_file"] = absolute_path(o.choices.config_path);
-    r["config_hash"] = file_hash(o.choices.config_path);
-  }
-  return r;
-}
-
 void report(const RunOptions& o, const RunStats& stats, double dt_s, double wall_s) {
   std::printf(
       "ran %.3f s of simulated time (%lld ticks) in %.3f s; %zu trials; max force felt "
@@ -274,7 +253,7 @@ void open_outputs(const RunOptions& o, const RunSetup& setup, Outputs& out) {
        {std::pair{"--log", o.log}, {"--events", o.events}, {"--summary", o.summary}}) {
     if (!path.empty()) create_parent_folders({option, path, PathKind::kFile});
   }
-  const nlohmann::json record = run_record(o, setup);
+  const nlohmann::json record = run_record(o.choices, setup);
   if (!o.log.empty()) out.log = open_log(o.log, record);
   if (!o.events.empty()) out.events.emplace(o.events);
   if (!o.summary.empty()) out.summary.emplace(o.summary);

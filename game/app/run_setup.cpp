@@ -1,7 +1,9 @@
 #include "game/app/run_setup.h"
 
+#include <filesystem>
 #include <stdexcept>
 
+#include "game/app/recorded_run.h"
 #include "game/app/replay_stylus.h"
 #include "game/app/stylus_script.h"
 #include "game/config.h"
@@ -10,6 +12,16 @@
 #include "game/player/simulated_player.h"
 
 namespace hb::game::app {
+
+player::Persona persona_option(const std::string& name) {
+  const auto persona = player::parse_persona(name);
+  if (!persona) {
+    throw InputError(
+        "", 0, "--persona",
+        "expected novice, expert, dominant, submissive or unaware, got " + quote(name));
+  }
+  return *persona;
+}
 
 GameVersion parse_game(const std::string& name) {
   if (name == "original") return GameVersion::kOriginal;
@@ -56,12 +68,7 @@ RunSetup make_run_setup(const RunChoices& c, const ConfigOverrides& more) {
 namespace {
 
 std::unique_ptr<player::SimulatedPlayer> make_player(const RunChoices& c, const ModelParams& m) {
-  const auto persona = player::parse_persona(c.persona);
-  if (!persona) {
-    throw InputError(
-        "", 0, "--persona",
-        "expected novice, expert, dominant, submissive or unaware, got " + quote(c.persona));
-  }
+  const player::Persona persona = persona_option(c.persona);
   // the simulated player moves its persona's own hand: a config's hand
   // model would reach nothing, so it is refused (m_per_u, the device's
   // mapping, does reach the player)
@@ -78,7 +85,7 @@ std::unique_ptr<player::SimulatedPlayer> make_player(const RunChoices& c, const 
     }
   }
   // the subject is drawn from the run's seed: one seed, one virtual subject
-  return std::make_unique<player::SimulatedPlayer>(player::draw_subject(*persona, c.seed),
+  return std::make_unique<player::SimulatedPlayer>(player::draw_subject(persona, c.seed),
                                                    m.hand.m_per_u, m.negotiation.dt_s,
                                                    m.board.ball_start_u);
 }
@@ -109,6 +116,30 @@ OwnedStylus make_stylus(const RunChoices& c, const ServoParams& params) {
   s.stylus = std::make_unique<haptics::ScriptedStylus>(std::move(script), m.hand,
                                                        m.negotiation.dt_s, m.board.ball_start_u);
   return s;
+}
+
+namespace {
+
+// render may run from another folder
+std::string absolute_path(const std::string& path) {
+  return std::filesystem::absolute(path).lexically_normal().string();
+}
+
+}  // namespace
+
+nlohmann::json run_record(const RunChoices& c, const RunSetup& setup) {
+  nlohmann::json r = {{"t", 0.0},
+                      {"type", "run"},
+                      {"game", to_string(setup.level.version)},
+                      {"level_file", absolute_path(setup.level.source)},
+                      {"level_hash", file_hash(setup.level.source)},
+                      {"seed", c.seed},
+                      {"condition", c.condition}};
+  if (!c.config_path.empty()) {
+    r["config_file"] = absolute_path(c.config_path);
+    r["config_hash"] = file_hash(c.config_path);
+  }
+  return r;
 }
 
 }  // namespace hb::game::app

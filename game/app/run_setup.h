@@ -9,9 +9,12 @@
 #include <optional>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "game/app/device_io.h"
 #include "game/condition.h"
 #include "game/level.h"
+#include "game/player/personas.h"
 #include "game/servo.h"
 
 namespace hb::game::app {
@@ -59,5 +62,13 @@ struct OwnedStylus {
 OwnedStylus make_stylus(const RunChoices& choices, const ServoParams& params);
 
 GameVersion parse_game(const std::string& name);
+
+// --persona NAME; throws InputError naming the option
+player::Persona persona_option(const std::string& name);
+
+// the first event of a run's events: what was played (game, the level and
+// config files with their hashes, seed, condition), so that `render` and
+// `measure` can play it again (docs/events.md)
+nlohmann::json run_record(const RunChoices& choices, const RunSetup& setup);
 
 }  // namespace hb::game::app

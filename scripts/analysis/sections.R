@@ -1,0 +1,137 @@
+# The report's sections: the input, the tests of each thesis group of
+# measures (with the outlier rule as the run chose it, then the other way),
+# the outliers, the role-exchange figures and the questionnaires.
+
+analysis_method <- function(design) if (identical(design, "exp1")) "ttest" else "anova"
+
+analyse_all <- function(study, rule) {
+  method <- analysis_method(study$design)
+  lapply(stats::setNames(study$measures, study$measures), function(m) {
+    cells <- cell_means(study$long[study$long$measure == m, ])
+    analyse_cells(cells, study$conditions, rule, method)
+  })
+}
+
+# the thesis's groups, then one group of the measures no group names
+report_groups <- function(study) {
+  groups <- list()
+  for (g in thesis_groups(study$design)) {
+    g$measures <- intersect(g$measures, study$measures)
+    if (length(g$measures) > 0) groups[[length(groups) + 1]] <- g
+  }
+  rest <- setdiff(study$measures, unlist(lapply(groups, `[[`, "measures")))
+  if (length(rest) > 0) {
+    groups[[length(groups) + 1]] <- list(title = "Measures", table = "", figure = "", measures = rest)
+  }
+  groups
+}
+
+left_out_warnings <- function(results, what) {
+  out <- character(0)
+  for (m in names(results)) {
+    d <- results[[m]]$dropped
+    if (length(d) == 0) next
+    line <- sprintf("%s: %d subject(s) left out of the within-subject tests for lacking a condition: %s",
+                    m, length(d), paste(d, collapse = ", "))
+    message("hapticboard: warning: ", what, " ", line)
+    out <- c(out, line)
+  }
+  out
+}
+
+rule_name <- function(rule) if (rule) "with the outlier rule" else "without the outlier rule"
+
+group_test_blocks <- function(g, results, study, rule) {
+  thesis <- if (nzchar(g$table)) paste0(" (thesis Table ", g$table, ")") else ""
+  if (analysis_method(study$design) == "ttest") {
+    return(list(block_table(ttest_table(results, g$measures),
+                            paste0(g$title, ": paired t-tests, ", rule_name(rule)), kStarNote)))
+  }
+  list(block_table(anova_table(results, g$measures),
+                   paste0(g$title, ": repeated-measures ANOVA, ", rule_name(rule), thesis),
+                   "df and p are Huynh-Feldt corrected (HF epsilon given) where Mauchly's test rejects sphericity at p < .05."),
+       block_table(pairwise_p_table(results, g$measures, study$conditions),
+                   paste0(g$title, ": pairwise comparisons, Bonferroni-corrected p-values, ", rule_name(rule)),
+                   kStarNote),
+       block_table(pairwise_detail_table(results, g$measures),
+                   paste0(g$title, ": pairwise comparisons in full (emmeans), ", rule_name(rule))))
+}
+
+input_blocks <- function(study, path, rule, n_subjects) {
+  items <- c(sprintf("input: `%s` (%d rows)", path, study$rows),
+             sprintf("design: %s; %d subjects; conditions %s", ifelse(nzchar(study$design), study$design, "not given"),
+                     n_subjects, paste(study$conditions, collapse = ", ")),
+             if (nzchar(study$phase_note)) study$phase_note,
+             "trials averaged per subject x condition before the tests",
+             sprintf("main tests %s (more than 3 IQR beyond the quartiles of a condition replaced by the grand mean, thesis L608-612); the other way in section \"%s\"",
+                     rule_name(rule), "The main tests the other way"),
+             if (analysis_method(study$design) == "ttest") "experiment I: paired t-tests (thesis L362)" else
+               "one-way repeated-measures ANOVA (afex), Mauchly's test, Huynh-Feldt correction, Bonferroni pairwise (emmeans)",
+             sprintf("R %s, afex %s, emmeans %s, ggplot2 %s", getRversion(), packageVersion("afex"),
+                     packageVersion("emmeans"), packageVersion("ggplot2")))
+  list(block_heading("Input", 2), block_list(items))
+}
+
+outlier_blocks <- function(results, study, rule) {
+  counts <- vapply(study$measures, function(m) nrow(results[[m]]$replaced), 0L)
+  cells <- vapply(study$measures, function(m) nrow(results[[m]]$cells), 0L)
+  total <- sum(counts)
+  text <- sprintf("The outlier rule replaced %d of %d values (%.1f%%).", total, sum(cells),
+                  if (sum(cells) > 0) 100 * total / sum(cells) else 0)
+  if (!rule) text <- paste(text, "(Counted for the tests the other way; the main tests keep every value.)")
+  t <- data.frame(measure = vapply(study$measures, measure_label, ""), replaced = counts,
+                  values = cells, stringsAsFactors = FALSE)
+  blocks <- list(block_heading("Outliers", 2), block_text(text),
+                 block_table(t, "Values replaced by the outlier rule, per measure"))
+  detail <- outlier_csv(results, study$measures)
+  if (!is.null(detail)) blocks <- c(blocks, list(block_table(detail, "Replaced values")))
+  blocks
+}
+
+measure_sections <- function(study, main, other, rule, tmp) {
+  blocks <- list()
+  for (g in report_groups(study)) {
+    blocks <- c(blocks, list(block_heading(g$title, 2)), group_test_blocks(g, main, study, rule))
+    fig <- means_figure(main, g, study$conditions, tmp)
+    if (!is.null(fig)) blocks <- c(blocks, list(fig))
+  }
+  blocks <- c(blocks, list(block_heading("The main tests the other way", 2)))
+  for (g in report_groups(study)) blocks <- c(blocks, group_test_blocks(g, other, study, !rule))
+  blocks
+}
+
+write_csv_tables <- function(study, main, other, rule, tmp) {
+  dir <- file.path(tmp, "tables")
+  if (analysis_method(study$design) == "ttest") {
+    write_table_csv(rbind(ttest_csv(main, study$measures, rule), ttest_csv(other, study$measures, !rule)),
+                    file.path(dir, "ttests.csv"))
+  } else {
+    write_table_csv(rbind(anova_csv(main, study$measures, rule), anova_csv(other, study$measures, !rule)),
+                    file.path(dir, "anova.csv"))
+    write_table_csv(rbind(pairwise_csv(main, study$measures, rule), pairwise_csv(other, study$measures, !rule)),
+                    file.path(dir, "pairwise.csv"))
+  }
+  with_rule <- if (rule) main else other
+  write_table_csv(outlier_csv(with_rule, study$measures), file.path(dir, "outliers.csv"))
+  write_table_csv(cells_csv(main, study$measures), file.path(dir, "cells.csv"))
+  write_table_csv(descriptive_table(main, study$measures), file.path(dir, "descriptives.csv"))
+}
+
+build_report <- function(study, responses, o, path, tmp) {
+  rule <- o$outliers
+  main <- analyse_all(study, rule)
+  other <- analyse_all(study, !rule)
+  warnings <- left_out_warnings(main, "measure")
+  n_subjects <- length(unique(study$long$subject))
+  blocks <- c(list(block_heading("Analysis report", 1)), input_blocks(study, path, rule, n_subjects))
+  left <- if (length(warnings) == 0) "No subject was left out: every subject has every condition in every measure." else
+    warnings
+  blocks <- c(blocks, list(block_heading("Subjects left out", 2), block_list(left)))
+  blocks <- c(blocks, measure_sections(study, main, other, rule, tmp))
+  blocks <- c(blocks, outlier_blocks(if (rule) main else other, study, rule))
+  blocks <- c(blocks, role_figure_blocks(study, o, path, tmp))
+  write_csv_tables(study, main, other, rule, tmp)
+  if (!is.null(responses)) blocks <- c(blocks, questionnaire_blocks(responses, study, tmp))
+  write_markdown(blocks, file.path(tmp, "report.md"))
+  write_html(blocks, file.path(tmp, "report.html"), tmp, "hapticboard analysis report")
+}

@@ -82,3 +82,5 @@ file(RELATIVE_PATH HB_ASSETS_FROM_BINDIR ${CMAKE_INSTALL_FULL_BINDIR}
 target_compile_definitions(hb_game PRIVATE HB_ASSETS_FROM_BINDIR="${HB_ASSETS_FROM_BINDIR}")
 install(TARGETS hapticboard RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY assets/ DESTINATION ${CMAKE_INSTALL_DATADIR}/hapticboard/assets)
+# the report's R code beside the assets (game/app/report_command.h finds it there)
+install(DIRECTORY scripts/analysis/ DESTINATION ${CMAKE_INSTALL_DATADIR}/hapticboard/scripts/analysis)

@@ -22,10 +22,12 @@ add_library(hb_app
   measures_json.cpp
   option_values.cpp
   output_paths.cpp
+  questionnaire_command.cpp
   realtime_runner.cpp
   recorded_run.cpp
   render_command.cpp
   replay_stylus.cpp
+  report_command.cpp
   run_command.cpp
   run_setup.cpp
   sample_reader.cpp

@@ -7,7 +7,9 @@
 #include "game/app/experiment_command.h"
 #include "game/app/experiment_merge.h"
 #include "game/app/measure_command.h"
+#include "game/app/questionnaire_command.h"
 #include "game/app/render_command.h"
+#include "game/app/report_command.h"
 #include "game/app/run_command.h"
 #include "game/app/scenario.h"
 #include "game/input_error.h"
@@ -85,6 +87,10 @@ int run_cli(int argc, char** argv) {
   add_merge_options(*merge, merge_options);
   MeasureChoices measure_options;
   CLI::App* measure = add_measure_command(app, measure_options);
+  ReportOptions report_options;
+  CLI::App* report = add_report_command(app, report_options);
+  QuestionnaireOptions questionnaire_options;
+  CLI::App* questionnaire = add_questionnaire_command(app, questionnaire_options);
   std::vector<std::string> scenarios;
   CLI::App* scenario = app.add_subcommand("scenario", "play scenario files and check them");
   scenario->add_option("files", scenarios, "scenario files (docs/scenarios.md)")->required();
@@ -104,6 +110,8 @@ int run_cli(int argc, char** argv) {
     if (render->parsed()) return do_render(render_options, *render);
     if (measure->parsed()) return measure_recorded_run(measure_options);
     if (merge->parsed()) return do_merge(merge_options);
+    if (report->parsed()) return run_report(report_options);
+    if (questionnaire->parsed()) return print_questionnaire(questionnaire_options);
     if (experiment->parsed()) {
       given_options(*experiment);  // refuses empty values
       return do_experiment(experiment_options);

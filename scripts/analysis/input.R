@@ -3,10 +3,9 @@
 # prints it as one line and exits with 2.
 
 input_error <- function(file, line, field, reason) {
-  msg <- file
-  if (line > 0) msg <- paste0(msg, ":", line)
-  if (nzchar(field)) msg <- paste0(msg, ": ", field)
-  msg <- paste0(msg, ": ", reason)
+  where <- if (line > 0) paste0(file, ":", line) else file
+  parts <- c(where, field, reason)
+  msg <- paste(parts[nzchar(parts)], collapse = ": ")
   structure(class = c("input_error", "error", "condition"),
             list(message = msg, call = NULL))
 }

@@ -163,10 +163,12 @@ questionnaire_blocks <- function(responses, study, tmp) {
   blocks <- list(block_heading("Questionnaires", 2),
                  block_text(sprintf("Responses: `%s`. Category scores on the answers' scale (a negative item scores min + max - answer, 8 - answer on 7 points); no outlier rule.", responses$path)))
   method <- analysis_method(study$design)
+  desc <- list()
   for (name in unique(scores$questionnaire)) {
     conditions <- order_conditions(unique(scores$condition[scores$questionnaire == name]))
     res <- questionnaire_results(scores, name, conditions, method)
     title <- responses$defs[[name]]$title
+    desc[[name]] <- cbind(questionnaire = name, descriptive_csv(res, names(res)))
     left <- left_out_warnings(res, paste("questionnaire", name))
     blocks <- c(blocks, list(block_heading(title, 3)))
     if (length(left) > 0) blocks <- c(blocks, list(block_text("Subjects left out:"), block_list(left)))
@@ -176,5 +178,6 @@ questionnaire_blocks <- function(responses, study, tmp) {
     fig <- means_figure(res, g, conditions, tmp)
     if (!is.null(fig)) blocks <- c(blocks, list(fig))
   }
+  write_table_csv(do.call(rbind, desc), file.path(tmp, "tables", "questionnaire_descriptives.csv"))
   blocks
 }

@@ -114,7 +114,7 @@ write_csv_tables <- function(study, main, other, rule, tmp) {
   with_rule <- if (rule) main else other
   write_table_csv(outlier_csv(with_rule, study$measures), file.path(dir, "outliers.csv"))
   write_table_csv(cells_csv(main, study$measures), file.path(dir, "cells.csv"))
-  write_table_csv(descriptive_table(main, study$measures), file.path(dir, "descriptives.csv"))
+  write_table_csv(descriptive_csv(main, study$measures), file.path(dir, "descriptives.csv"))
 }
 
 build_report <- function(study, responses, o, path, tmp) {

@@ -61,11 +61,11 @@ ttest_table <- function(results, measures) {
   }))
 }
 
-descriptive_table <- function(results, measures) {
+descriptive_csv <- function(results, measures) {
   do.call(rbind, lapply(measures, function(m) {
     d <- results[[m]]$desc
-    data.frame(measure = measure_label(m), condition = d$condition, n = d$n, mean = fmt3(d$mean),
-               SEM = fmt3(d$sem))
+    data.frame(measure = m, condition = d$condition, n = d$n, mean = fmt_full(d$mean),
+               sem = fmt_full(d$sem))
   }))
 }
 

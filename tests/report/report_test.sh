@@ -1,0 +1,206 @@
+#!/usr/bin/env bash
+# The report's tests (ctest -L report; docs/report.md "Tests").
+# Usage: report_test.sh CASE HAPTICBOARD SOURCE_DIR WORK_DIR
+set -euo pipefail
+case_name=$1
+bin=$2
+src=$3
+work=$4/$1  # one folder a case: cases run at once under ctest -j
+here="$src/tests/report"
+data="$here/data"
+
+fail() {
+  echo "report_test $case_name: $*" >&2
+  exit 1
+}
+
+# every figure and table file report.md names exists and is not empty; the
+# HTML page needs no other file
+check_files() {
+  local dir=$1
+  [ -s "$dir/report.md" ] || fail "no report.md in $dir"
+  [ -s "$dir/report.html" ] || fail "no report.html in $dir"
+  local n=0
+  for f in $(grep -o '](figures/[^)]*)' "$dir/report.md" | sed 's/^](//; s/)$//'); do
+    [ -s "$dir/$f" ] || fail "$f named in report.md is missing or empty"
+    n=$((n + 1))
+  done
+  [ "$n" -ge "${2:-1}" ] || fail "report.md names $n figures, expected at least ${2:-1}"
+  local t
+  t=$(grep -c '^\*\*.*\*\*$' "$dir/report.md" || true)
+  [ "$t" -ge "${3:-1}" ] || fail "report.md has $t tables, expected at least ${3:-1}"
+  grep -q 'src="figures/' "$dir/report.html" && fail "report.html refers to a figure file"
+  [ "$(grep -c 'src="data:image/png;base64,' "$dir/report.html")" -eq "$n" ] ||
+    fail "report.html does not inline the $n figures"
+  for f in "$dir"/tables/*.csv; do [ -s "$f" ] || fail "$f is empty"; done
+}
+
+study() {
+  local design=$1 subjects=$2 dir="$work/study_$1"
+  if [ ! -s "$dir/trials.csv" ]; then
+    rm -rf "$dir"
+    "$bin" experiment --design "$design" --subjects "$subjects" --seed 1 --out "$dir" --jobs 2 >/dev/null 2>&1
+  fi
+  echo "$dir"
+}
+
+# the bytes of everything but the HTML page (which only inlines the PNGs)
+digest() { (cd "$1" && find . -type f ! -name report.html | sort | xargs sha256sum); }
+
+case_exp2() {
+  local dir out
+  dir=$(study exp2 6)
+  out="$work/report_exp2"
+  rm -rf "$out" "$out.again"
+  "$bin" report "$dir" --out "$out"
+  check_files "$out" 8 12
+  grep -q 'Table 3.1' "$out/report.md" || fail "no thesis Table 3.1 layout"
+  Rscript --vanilla "$here/check_report.R" afex "$dir" "$out"
+  "$bin" report "$dir" --out "$out.again" 2>/dev/null
+  [ "$(digest "$out")" = "$(digest "$out.again")" ] || fail "two reports of one study differ"
+}
+
+case_exp1() {
+  local dir out
+  dir=$(study exp1 3)
+  out="$work/report_exp1"
+  rm -rf "$out"
+  "$bin" report "$dir" --out "$out"
+  check_files "$out" 4 4
+  grep -q 'paired t-tests' "$out/report.md" || fail "exp1 report without paired t-tests"
+  Rscript --vanilla "$here/check_report.R" ttest "$dir" "$out"
+}
+
+# Field, Miles and Field (2012), Discovering Statistics Using R, §13.4: the
+# bushtucker trial, 8 participants x 4 foods; printed: F(3, 21) = 3.79,
+# p = .026; Mauchly W = 0.136, p = .047; Huynh-Feldt epsilon .666, corrected
+# F(2.00, 13.98), p = .048
+case_textbook() {
+  local out="$work/report_textbook"
+  rm -rf "$out"
+  "$bin" report "$data/bushtucker.csv" --out "$out" --no-outliers 2>/dev/null
+  local row
+  row=$(grep '^retch,FALSE,' "$out/tables/anova.csv") || fail "no retch row"
+  python3 - "$row" <<'PY'
+import sys
+f = sys.argv[1].split(",")
+got = dict(n=float(f[2]), df=float(f[3]), df_error=float(f[4]), F=float(f[5]), p=float(f[6]),
+           w=float(f[8]), w_p=float(f[9]), eps=float(f[10]))
+want = dict(n=(8, 0), df=(2.00, 0.005), df_error=(13.98, 0.005), F=(3.79, 0.005), p=(0.048, 0.0005),
+            w=(0.136, 0.0005), w_p=(0.047, 0.0005), eps=(0.666, 0.0005))
+for k, (v, tol) in want.items():
+    if abs(got[k] - v) > tol:
+        sys.exit(f"textbook: {k} is {got[k]}, the book prints {v}")
+assert f[11] == "TRUE", "Huynh-Feldt correction not applied"
+PY
+  grep -q '| retch | 1.997 | 13.981 | 3.794 | .048 |' "$out/report.md" || fail "report.md's row differs"
+}
+
+# by hand (data/outliers.csv): EC's hinges 11.5 and 15.5 put the fence at
+# 27.5, so 100 goes; RE's 20.5 and 24.5 put the low fence at 8.5, so -50
+# goes; VHC's 18.5 sits on its fence (6.5 + 3 x 4) and stays. The grand mean
+# of the 22 others is 298.5 / 22.
+case_outliers() {
+  local out="$work/report_outliers"
+  rm -rf "$out"
+  "$bin" report "$data/outliers.csv" --out "$out" 2>/dev/null
+  python3 - "$out/tables/outliers.csv" <<'PY'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+got = sorted((r["condition"], r["subject"], float(r["value"]), float(r["replacement"])) for r in rows)
+want = [("EC", "8", 100.0, 298.5 / 22), ("RE", "8", -50.0, 298.5 / 22)]
+if len(got) != 2 or any(g[:3] != w[:3] or abs(g[3] - w[3]) > 1e-9 for g, w in zip(got, want)):
+    sys.exit(f"outliers: {got}, by hand {want}")
+PY
+  grep -q 'The outlier rule replaced 2 of 24 values' "$out/report.md" || fail "count not reported"
+}
+
+case_questionnaire() {
+  local out="$work/report_questionnaire"
+  rm -rf "$out"
+  "$bin" report "$data/outliers.csv" --responses "$data/responses.csv" --out "$out" 2>/dev/null
+  python3 - "$out/tables" "$data" <<'PY'
+import csv, sys
+tables, data = sys.argv[1], sys.argv[2]
+got = {(r["questionnaire"], r["category"], r["condition"], r["subject"]): float(r["score"])
+       for r in csv.DictReader(open(f"{tables}/questionnaire_scores.csv"))}
+want = {(r["questionnaire"], r["category"], r["condition"], r["subject"]): float(r["score"])
+        for r in csv.DictReader(open(f"{data}/responses_expected.csv"))}
+if got.keys() != want.keys() or any(abs(got[k] - want[k]) > 1e-9 for k in want):
+    sys.exit(f"scores differ: {sorted(got.items())}")
+means = {(r["questionnaire"], r["measure"], r["condition"]): float(r["mean"])
+         for r in csv.DictReader(open(f"{tables}/questionnaire_descriptives.csv"))}
+for r in csv.DictReader(open(f"{data}/responses_expected_means.csv")):
+    k = (r["questionnaire"], r["category"], r["condition"])
+    if abs(means[k] - float(r["mean"])) > 1e-9:
+        sys.exit(f"mean {k}: {means[k]}, by hand {r['mean']}")
+PY
+  grep -q 'Friedman' "$out/report.md" || fail "no Friedman test"
+  check_files "$out" 2 4
+}
+
+case_missing_condition() {
+  local out="$work/report_missing" err="$work/missing.err"
+  rm -rf "$out"
+  "$bin" report "$data/missing_condition.csv" --out "$out" 2>"$err"
+  grep -q 'warning: measure value_u: 1 subject(s) left out .*: 4$' "$err" || fail "no warning naming subject 4: $(cat "$err")"
+  grep -q '1 subject(s) left out' "$out/report.md" || fail "report.md does not say who was left out"
+  grep -q '^value_u,TRUE,7,' "$out/tables/anova.csv" || fail "the ANOVA is not on 7 subjects"
+}
+
+# one bad input: exit 2, one line on stderr matching `pattern`, no output
+expect_bad() {
+  local pattern=$1 out=$2
+  shift 2
+  local err="$work/bad.err" rc=0
+  "$bin" "$@" 2>"$err" >/dev/null || rc=$?
+  [ "$rc" -eq 2 ] || fail "exit $rc, not 2, for: $* ($(cat "$err"))"
+  [ "$(wc -l <"$err")" -eq 1 ] || fail "not one line for: $*: $(cat "$err")"
+  grep -qE -- "$pattern" "$err" || fail "'$(cat "$err")' does not match '$pattern'"
+  [ -z "$out" ] || [ ! -e "$out" ] || fail "$out was written by a failed run"
+  if ls "$work"/*.tmp-* >/dev/null 2>&1; then fail "a temporary folder was left behind"; fi
+}
+
+case_bad_input() {
+  local b="$work/bad" out="$work/bad_out"
+  rm -rf "$b" "$out"
+  mkdir -p "$b"
+  printf 'subject,value_s\n1,2\n' >"$b/no_condition.csv"
+  printf 'subject,condition,value_s\n1,A,2\n2,A,abc\n' >"$b/not_number.csv"
+  printf 'subject,condition,value_s\n1,A,2\n2,A\n' >"$b/short.csv"
+  head -4 "$data/responses.csv" >"$b/r_text.csv"
+  printf '3,EC,exp2,9,x\n' >>"$b/r_text.csv"
+  head -3 "$data/responses.csv" >"$b/r_scale.csv"
+  printf '3,EC,exp2,9,8\n' >>"$b/r_scale.csv"
+  head -2 "$data/responses.csv" >"$b/r_item.csv"
+  printf '3,EC,exp2,99,3\n' >>"$b/r_item.csv"
+  local ok="$data/outliers.csv"
+  expect_bad 'no_condition.csv:1: no column .condition.' "$out" report "$b/no_condition.csv" --out "$out"
+  expect_bad "not_number.csv:3: column 3 \(value_s\): not a number: 'abc'" "$out" report "$b/not_number.csv" --out "$out"
+  expect_bad 'short.csv:3: 2 fields, the header has 3' "$out" report "$b/short.csv" --out "$out"
+  expect_bad "r_text.csv:5: column 5 \(answer\): not a whole number: 'x'" "$out" report "$ok" --responses "$b/r_text.csv" --out "$out"
+  expect_bad 'r_scale.csv:4: column 5 \(answer\): 8 is outside the scale 1..7 of item 9' "$out" report "$ok" --responses "$b/r_scale.csv" --out "$out"
+  expect_bad "r_item.csv:3: column 4 \(item\): no item '99' in questionnaire exp2" "$out" report "$ok" --responses "$b/r_item.csv" --out "$out"
+  expect_bad "--measures: no measure 'nope'" "$out" report "$ok" --measures nope --out "$out"
+  expect_bad 'bogus' "$out" report "$ok" --bogus
+  expect_bad 'no such file or folder' "$out" report "$b/none.csv" --out "$out"
+  expect_bad "no questionnaire 'nope'" "" questionnaire print nope
+  expect_bad 'a .md or .pdf path' "" questionnaire print exp2 --out "$b/form.txt"
+}
+
+case_print() {
+  local md="$work/form_exp2.md" pdf="$work/form_exp2.pdf"
+  rm -f "$md" "$pdf"
+  "$bin" questionnaire print exp2 --out "$md"
+  grep -q '^\*\*32\.\*\* The way that the computer played the game' "$md" || fail "item 32 missing"
+  grep -q 'Strongly Disagree' "$md" || fail "no scale labels"
+  [ "$("$bin" questionnaire print exp2)" = "$(cat "$md")" ] || fail "stdout and --out differ"
+  for name in exp1 table nasa-tlx; do
+    "$bin" questionnaire print "$name" | grep -q '^# ' || fail "no form for $name"
+  done
+  "$bin" questionnaire print nasa-tlx --out "$pdf"
+  [ "$(head -c 4 "$pdf")" = "%PDF" ] || fail "not a PDF"
+}
+
+mkdir -p "$work"
+"case_$case_name"

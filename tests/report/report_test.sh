@@ -103,7 +103,13 @@ PY
 case_outliers() {
   local out="$work/report_outliers"
   rm -rf "$out"
-  "$bin" report "$data/outliers.csv" --out "$out" 2>/dev/null
+  # a run's log of 2 s: the force figure's columns, S1 then S2 then S3 on x
+  python3 -c "
+print('t,f_hip_x,f_hip_z,role_x,role_z')
+for k in range(2000): print(f'{k / 1000},{k % 7 / 7},{-k % 5 / 5},{1 + k // 700},1')" >"$work/log.csv"
+  "$bin" report "$data/outliers.csv" --log "$work/log.csv" --out "$out" 2>/dev/null
+  check_files "$out" 2 3
+  [ -s "$out/figures/force_and_role_state.png" ] || fail "no force and role state figure"
   python3 - "$out/tables/outliers.csv" <<'PY'
 import csv, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
@@ -200,6 +206,24 @@ case_print() {
   done
   "$bin" questionnaire print nasa-tlx --out "$pdf"
   [ "$(head -c 4 "$pdf")" = "%PDF" ] || fail "not a PDF"
+}
+
+# cmake --install into a prefix, then the installed program's report and
+# form from a folder outside the tree (it finds share/hapticboard/scripts/analysis)
+case_installed() {
+  local build prefix
+  build=$(cd "$(dirname "$bin")" && pwd)
+  prefix="$work/prefix"
+  rm -rf "$prefix" "$work/elsewhere"
+  cmake --install "$build" --prefix "$prefix" >/dev/null
+  [ -f "$prefix/share/hapticboard/scripts/analysis/report.R" ] || fail "report.R not installed"
+  mkdir -p "$work/elsewhere"
+  cp "$data/outliers.csv" "$work/elsewhere/"
+  (cd "$work/elsewhere" && env -u HAPTICBOARD_ASSETS -u HAPTICBOARD_ANALYSIS \
+    "$prefix/bin/hapticboard" report outliers.csv --out rep 2>/dev/null)
+  [ -s "$work/elsewhere/rep/report.md" ] || fail "the installed program wrote no report"
+  "$prefix/bin/hapticboard" questionnaire print table | grep -q 'predicting what I will do' ||
+    fail "the installed program printed no form"
 }
 
 mkdir -p "$work"

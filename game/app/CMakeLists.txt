@@ -5,11 +5,14 @@ add_library(hb_app
   batch_runner.cpp
   cli.cpp
   device_io.cpp
+  device_session.cpp
   event_log.cpp
+  experiment_block.cpp
   experiment_command.cpp
   experiment_design.cpp
   experiment_merge.cpp
   experiment_rows.cpp
+  experiment_study.cpp
   interrupt.cpp
   log_csv.cpp
   log_format.cpp
@@ -20,6 +23,7 @@ add_library(hb_app
   log_zst.cpp
   measure_command.cpp
   measures_json.cpp
+  operator_console.cpp
   option_values.cpp
   output_paths.cpp
   questionnaire_command.cpp
@@ -34,6 +38,7 @@ add_library(hb_app
   scenario.cpp
   stylus_script.cpp
   summary.cpp
+  trial_journal.cpp
   video_output.cpp)
 hb_room(hb_app game/app)
 target_compile_definitions(hb_app PRIVATE HB_VERSION="${PROJECT_VERSION}")

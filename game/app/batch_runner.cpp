@@ -71,6 +71,7 @@ const char* to_string(RunEnd end) noexcept {
 }
 
 void TickConsumer::consume(std::int64_t tick, const TickOutput& out) {
+  const std::size_t trials_before = stats_.trials.size();
   if (outputs_.log != nullptr) outputs_.log->write(out.sample);
   if (outputs_.force_statistics != nullptr)
     haptics::calibration_add(*outputs_.force_statistics, out.sample.f_hip_N);
@@ -85,6 +86,9 @@ void TickConsumer::consume(std::int64_t tick, const TickOutput& out) {
     record(params_, event, stats_.trials, tally_);
     if (measurer_.add_event(event, out.sample)) stats_.trials.back().measures = measurer_.last();
   }
+  // the trial's message is an event of its last tick: the record is whole now
+  if (outputs_.trial_done && stats_.trials.size() > trials_before)
+    outputs_.trial_done(stats_.trials.back());
   if (outputs_.video != nullptr && outputs_.video->wants(tick)) {
     outputs_.video->on_tick(tick, frame_state_of(out.sample));
   }

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -68,6 +69,10 @@ struct RunOutputs {
   // the force statistics of every tick's F_HIP (an experiment's practice
   // game, whose statistics seed later thresholds; docs/experiments.md)
   haptics::ForceCalibration* force_statistics = nullptr;
+  // called with each trial's record as the trial ends, on the thread that
+  // writes the outputs (never the real-time servo thread): an experiment in
+  // real time keeps each trial on the disk as it is played
+  std::function<void(const TrialRecord&)> trial_done = {};
 };
 
 struct RunLimits {

@@ -113,7 +113,7 @@ int run_cli(int argc, char** argv) {
     if (report->parsed()) return run_report(report_options);
     if (questionnaire->parsed()) return print_questionnaire(questionnaire_options);
     if (experiment->parsed()) {
-      given_options(*experiment);  // refuses empty values
+      experiment_options.given = given_options(*experiment);  // refuses empty values
       return do_experiment(experiment_options);
     }
   } catch (const InputError& e) {

@@ -16,11 +16,14 @@
 
 #include "game/app/atomic_file.h"
 #include "game/app/batch_runner.h"
-#include "game/app/event_log.h"
+#include "game/app/device_session.h"
 #include "game/app/exit_status.h"
+#include "game/app/experiment_block.h"
 #include "game/app/experiment_design.h"
 #include "game/app/experiment_rows.h"
+#include "game/app/experiment_study.h"
 #include "game/app/interrupt.h"
+#include "game/app/operator_console.h"
 #include "game/app/option_values.h"
 #include "game/app/recorded_run.h"
 #include "game/app/run_setup.h"
@@ -41,23 +44,6 @@ namespace {
 // issue's largest; ten times that fits the 3-digit folders poorly, so 9999)
 constexpr int kMaxSubjects = 9999;
 constexpr int kMaxJobs = 256;
-// a block that has not finished its trials after this long has failed
-// (a 5-game block takes about 5 minutes, thesis L308)
-constexpr double kBlockMaxTime_s = 1800.0;
-
-struct Study {
-  Design design = Design::kExp2;
-  int subjects = 1;
-  std::uint64_t seed = 1;
-  int jobs = 1;
-  player::Persona persona = player::Persona::kNovice;
-  fs::path dir;
-  bool resume = false;
-  // this run plays the participants i with (i - 1) mod count == index - 1
-  int shard_index = 1;
-  int shard_count = 1;
-};
-
 bool in_shard(const Study& s, int subject) {
   return (subject - 1) % s.shard_count == s.shard_index - 1;
 }
@@ -79,6 +65,31 @@ void parse_shard(const std::string& text, Study& s) {
   s.shard_index = static_cast<int>(parse_whole(text.substr(0, slash), "--shard", 1, s.shard_count));
 }
 
+// --stylus simulated or udp:PORT, and what goes with each
+void parse_stylus(const ExperimentOptions& o, Study& s) {
+  s.stylus = o.stylus;
+  s.realtime = o.realtime;
+  s.bind = o.bind;
+  const bool udp = is_udp_stylus(o.stylus);
+  if (!udp && o.stylus != "simulated") {
+    throw InputError("", 0, "--stylus", "expected simulated or udp:PORT, got " + quote(o.stylus));
+  }
+  if (udp) parse_whole(o.stylus.substr(4), "--stylus udp:PORT", 1, 65535);
+  if (udp && !o.realtime) {
+    throw InputError("", 0, "--stylus", "udp:PORT needs --realtime (a person plays in real time)");
+  }
+  if (udp && o.given.count("--persona") > 0) {
+    throw InputError("", 0, "--persona", "applies only to --stylus simulated");
+  }
+  if (!udp && o.given.count("--bind") > 0) {
+    throw InputError("", 0, "--bind", "applies only to --stylus udp:PORT");
+  }
+  if (o.realtime && s.jobs > 1) {
+    throw InputError("", 0, "--jobs",
+                     "a study in real time plays one participant at a time (give --jobs 1)");
+  }
+}
+
 Study parse_study(const ExperimentOptions& o) {
   Study s;
   const auto design = parse_design(o.design);
@@ -91,39 +102,43 @@ Study parse_study(const ExperimentOptions& o) {
   if (o.out_dir.empty()) throw InputError("", 0, "--out", "give the study's folder");
   s.dir = o.out_dir;
   s.resume = o.resume;
+  s.level_path = o.level;
+  s.config_path = o.config;
   parse_shard(o.shard, s);
+  parse_stylus(o, s);
   return s;
 }
 
-// one seed per participant, drawn from the study's seed: participants differ,
-// and a participant's draw does not depend on how many others there are
-std::uint64_t subject_seed(std::uint64_t seed, int subject) {
-  std::uint64_t state =
-      seed ^ (std::uint64_t{0x7375626a65637400} + static_cast<std::uint64_t>(subject));
-  return haptics::splitmix64_next(state);
-}
-
-// another stream for each block: the participant's motor noise and choices
-// are new in every block, the participant's parameters stay
-std::uint64_t block_play_seed(std::uint64_t subject, std::size_t block) {
-  std::uint64_t state = subject ^ (std::uint64_t{0x626c6f636b00} + block);
-  return haptics::splitmix64_next(state);
+// the level and config are read (and refused) before anything is written
+void check_setup(const Study& s) {
+  RunChoices c;
+  c.game = s.design == Design::kExp1 ? GameVersion::kOriginal : GameVersion::kModified;
+  c.level_path = s.level_path;
+  c.config_path = s.config_path;
+  c.stylus = s.stylus;
+  for (const Block& k : plan_participant(s.design, 1).blocks) {
+    c.condition = to_string(k.condition);
+    make_run_setup(c);
+  }
 }
 
 json participant_json(const Study& s, const ParticipantPlan& plan) {
   const std::uint64_t seed = subject_seed(s.seed, plan.subject);
-  return {{"subject", plan.subject},
-          {"seed", seed},
-          {"order", plan.order_label},
-          {"blocks", plan.blocks.size()},
-          {"player", player_params_json(player::draw_subject(s.persona, seed))}};
+  json p = {{"subject", plan.subject},
+            {"seed", seed},
+            {"order", plan.order_label},
+            {"blocks", plan.blocks.size()}};
+  if (simulated(s)) p["player"] = player_params_json(player::draw_subject(s.persona, seed));
+  return p;
 }
 
 json manifest_json(const Study& s) {
-  json m = {{"program", "hapticboard"},      {"version", HB_VERSION},
-            {"design", to_string(s.design)}, {"seed", s.seed},
-            {"subjects", s.subjects},        {"persona", player::to_string(s.persona)},
-            {"stylus", "simulated"}};
+  json m = {{"program", "hapticboard"}, {"version", HB_VERSION},  {"design", to_string(s.design)},
+            {"seed", s.seed},           {"subjects", s.subjects}, {"stylus", s.stylus},
+            {"realtime", s.realtime}};
+  if (simulated(s)) m["persona"] = player::to_string(s.persona);
+  if (!s.level_path.empty()) m["level"] = s.level_path;
+  if (!s.config_path.empty()) m["config"] = s.config_path;
   // a shard says which part it is; hapticboard merge takes it out again
   if (s.shard_count > 1)
     m["shard"] = std::to_string(s.shard_index) + "/" + std::to_string(s.shard_count);
@@ -163,171 +178,112 @@ void open_study(const Study& s) {
   f.commit();
 }
 
-struct BlockRun {
-  const Study& study;
-  const ParticipantPlan& plan;
-  std::size_t index;
-  fs::path folder;
-};
-
-std::string block_name(const BlockRun& b) {
-  const Block& k = b.plan.blocks[b.index];
-  char name[64];
-  std::snprintf(name, sizeof name, "b%02zu_%s_%s", b.index + 1, to_string(k.phase),
-                to_string(k.condition));
-  return name;
-}
-
-RunChoices block_choices(const BlockRun& b) {
-  const Block& k = b.plan.blocks[b.index];
-  RunChoices c;
-  c.game = b.study.design == Design::kExp1 ? GameVersion::kOriginal : GameVersion::kModified;
-  c.stylus = "simulated";
-  c.persona = player::to_string(b.study.persona);
-  c.seed = subject_seed(b.study.seed, b.plan.subject);
-  c.trials = k.trials;
-  c.condition = to_string(k.condition);
-  c.first_order = k.first_order;
-  return c;
-}
-
-// the participant, with the block's own stream of noise and choices
-std::unique_ptr<player::SimulatedPlayer> block_player(const BlockRun& b, const RunSetup& setup) {
-  const ModelParams& m = setup.params.model;
-  const std::uint64_t seed = subject_seed(b.study.seed, b.plan.subject);
-  player::PlayerParams p = player::draw_subject(b.study.persona, seed);
-  p.play_seed = block_play_seed(seed, b.index);
-  return std::make_unique<player::SimulatedPlayer>(p, m.hand.m_per_u, m.negotiation.dt_s,
-                                                   m.board.ball_start_u);
-}
-
-// the run's record, and where the block stands in the study
-json block_record(const BlockRun& b, const RunChoices& c, const RunSetup& setup) {
-  const Block& k = b.plan.blocks[b.index];
-  json r = run_record(c, setup);
-  r["experiment"] = {{"design", to_string(b.study.design)},
-                     {"subject", b.plan.subject},
-                     {"block", b.index + 1},
-                     {"phase", to_string(k.phase)},
-                     {"first_trial", k.first_trial},
-                     {"first_order", k.first_order},
-                     {"break_before_s", k.break_before_s},
-                     {"break_reason", k.break_reason}};
-  return r;
-}
-
-struct BlockOutcome {
-  RunStats stats;
-  json summary;
-};
-
-// plays one block: its run, its events and summary in the participant's folder
-BlockOutcome play_block(const BlockRun& b, const haptics::ForceCalibration* practice,
-                        haptics::ForceCalibration* collect) {
-  const Block& k = b.plan.blocks[b.index];
-  const RunChoices c = block_choices(b);
-  const RunSetup setup = make_run_setup(c);
-  const auto player = block_player(b, setup);
-  ServoState state(setup.params);
-  // the practice game's statistics set the thresholds, by the rule a
-  // practice game inside a run uses (haptics::apply_calibration)
-  if (k.seeded_by_practice && practice != nullptr)
-    haptics::apply_calibration(setup.params.condition.roles, state.roles, *practice);
-  const std::string base = (b.folder / block_name(b)).string();
-  EventLog events(base + ".events.jsonl");
-  events.write(block_record(b, c, setup));
-  RunOutputs outputs;
-  outputs.events = &events;
-  outputs.force_statistics = collect;
-  const double dt = setup.params.model.negotiation.dt_s;
-  const RunLimits limits{ticks_in(kBlockMaxTime_s * k.trials, dt, "block"), true};
-  BlockOutcome out;
-  out.stats = run_batch(setup.params, state, {player.get(), player.get()}, limits, outputs);
-  events.commit();
-  out.summary = summary_json(c, setup, out.stats);
-  AtomicFile summary(base + ".summary.json");
-  write_summary(summary, out.summary);
-  return out;
-}
-
 struct ParticipantResult {
   std::vector<Row> rows;
   bool interrupted = false;
+  // real time: the device failed, or a block ran out of time; the study stops
+  bool stopped = false;
   int failed_blocks = 0;
   double simulated_s = 0.0;
 };
 
-// a block already played (a resumed study) leaves its rows file
-struct SavedBlock {
-  std::vector<Row> rows;
-  std::optional<haptics::ForceCalibration> practice;
-};
+std::string trial_range(const Block& k, int left) {
+  const int first = k.first_trial + k.trials - left;
+  const int last = k.first_trial + k.trials - 1;
+  std::string r = first == last ? "trial " + std::to_string(first)
+                                : "trials " + std::to_string(first) + "-" + std::to_string(last);
+  if (left < k.trials) r += " (played on from an interrupted block)";
+  return r;
+}
 
-std::optional<SavedBlock> load_saved(const fs::path& path) {
-  if (!fs::exists(path)) return std::nullopt;
-  // ordered: the rows keep their columns' order
-  const Row j = Row::parse(read_text_file(path.string()), nullptr, false);
-  if (j.is_discarded() || !j.contains("rows") || !j["rows"].is_array()) {
-    throw InputError(path.string(), 0, "rows", "not a block this program wrote");
+// what the operator is told and asked before a block, and the break before
+// it (only when the block before it was played in this sitting); false:
+// interrupted
+bool before_block(OperatorConsole& op, BlockRun& b, bool first_of_sitting) {
+  const Block& k = b.plan.blocks[b.index];
+  if (first_of_sitting) {
+    const std::string who = simulated(b.study) ? "simulated participant " : "participant ";
+    if (!op.wait_for_enter(who + std::to_string(b.plan.subject) + " of " +
+                           std::to_string(b.study.subjects) + " (order " + b.plan.order_label +
+                           "): press Enter when they are at the device"))
+      return false;
+  } else if (k.break_before_s > 0.0) {
+    const std::optional<double> taken = op.take_break(k.break_before_s, k.break_reason);
+    if (!taken) return false;
+    b.break_taken_s = *taken;
   }
-  SavedBlock saved;
-  for (const Row& r : j["rows"]) saved.rows.push_back(r);
-  if (j.contains("practice"))
-    saved.practice = calibration_from_json(json(j["practice"]), path.string());
-  return saved;
+  char line[256];
+  std::snprintf(line, sizeof line, "next: block %zu of %zu, %s (%s), %s: press Enter to start",
+                b.index + 1, b.plan.blocks.size(), to_string(k.condition), to_string(k.phase),
+                trial_range(k, trials_left(b)).c_str());
+  return op.wait_for_enter(line);
 }
 
-void save_block(const fs::path& path, const std::vector<Row>& rows, const RunStats& stats,
-                const haptics::ForceCalibration* practice) {
-  nlohmann::ordered_json j;
-  j["ended"] = to_string(stats.end);
-  j["rows"] = rows;
-  if (practice != nullptr) j["practice"] = calibration_json(*practice);
-  AtomicFile f(path.string());
-  f.write(j.dump(1) + "\n");
-  f.commit();
+void after_block(OperatorConsole& op, const BlockRun& b, const BlockResult& r) {
+  std::string line = "block " + std::to_string(b.index + 1) + " ";
+  if (r.end == RunEnd::kInterrupted) {
+    op.say(line + "interrupted: its finished trials are kept; --resume plays on from the next");
+    return;
+  }
+  line += r.trials_left == 0 ? "done" : "stopped (" + std::string(to_string(r.end)) + ")";
+  line += "; completion times (s):";
+  for (const Row& row : r.rows) {
+    if (row.contains("completion_time_s")) line += " " + row["completion_time_s"].dump();
+  }
+  op.say(line);
 }
 
-std::string subject_folder(int subject) {
-  char name[16];
-  std::snprintf(name, sizeof name, "s%03d", subject);
-  return name;
-}
-
-ParticipantResult run_participant(const Study& s, int subject) {
+ParticipantResult run_participant(const Study& s, int subject, OperatorConsole* op) {
   const ParticipantPlan plan = plan_participant(s.design, subject);
   const fs::path folder = s.dir / subject_folder(subject);
   fs::create_directories(folder);
   ParticipantResult result;
   std::optional<haptics::ForceCalibration> practice;
+  bool first_of_sitting = true;
   for (std::size_t i = 0; i < plan.blocks.size(); ++i) {
-    const BlockRun b{s, plan, i, folder};
-    const fs::path rows_path = folder / (block_name(b) + ".rows.json");
-    if (auto saved = load_saved(rows_path)) {
+    BlockRun b{s, plan, i, folder};
+    if (auto saved = saved_block(b)) {
       if (saved->practice) practice = saved->practice;
       for (Row& r : saved->rows) result.rows.push_back(std::move(r));
       continue;
     }
-    if (interrupted()) {
+    if (interrupted() || (op != nullptr && !before_block(*op, b, first_of_sitting))) {
       result.interrupted = true;
       return result;
     }
-    haptics::ForceCalibration collected;
-    const bool collects = plan.blocks[i].collects_practice;
-    const BlockOutcome o =
-        play_block(b, practice ? &*practice : nullptr, collects ? &collected : nullptr);
-    if (o.stats.end == RunEnd::kInterrupted) {
+    first_of_sitting = false;
+    const BlockResult o = play_block(b, practice ? &*practice : nullptr);
+    if (op != nullptr) after_block(*op, b, o);
+    if (o.end == RunEnd::kInterrupted) {
       result.interrupted = true;
       return result;
     }
-    if (collects) practice = collected;
-    if (o.stats.end != RunEnd::kTrials) ++result.failed_blocks;
-    result.simulated_s += o.summary.value("simulated_s", 0.0);
-    const std::vector<Row> rows = block_rows(plan, i, o.summary);
-    save_block(rows_path, rows, o.stats, collects ? &collected : nullptr);
-    for (const Row& r : rows) result.rows.push_back(r);
+    if (o.practice) practice = o.practice;
+    result.simulated_s += o.played_s;
+    for (const Row& r : o.rows) result.rows.push_back(r);
+    if (o.end == RunEnd::kTrials) continue;
+    ++result.failed_blocks;
+    // a person's block that failed (a device gone silent) stops the study
+    if (s.realtime) {
+      result.stopped = true;
+      return result;
+    }
   }
   return result;
+}
+
+// a study in real time: one participant after another, the operator told
+// what comes next on the terminal (stderr)
+std::vector<ParticipantResult> run_participants_live(const Study& s) {
+  std::vector<ParticipantResult> results(static_cast<std::size_t>(s.subjects));
+  OperatorConsole op(STDIN_FILENO, stderr);
+  for (int i = 1; i <= s.subjects; ++i) {
+    if (!in_shard(s, i)) continue;
+    ParticipantResult& r = results[static_cast<std::size_t>(i - 1)];
+    r = run_participant(s, i, &op);
+    if (r.interrupted || r.stopped) break;
+  }
+  return results;
 }
 
 // one line per participant when stderr is no terminal, a bar when it is
@@ -361,6 +317,7 @@ class Progress {
 // the participants on `jobs` threads; each result lands in its subject's slot,
 // so the rows come out in subject order whatever the threads' timing
 std::vector<ParticipantResult> run_participants(const Study& s) {
+  if (s.realtime) return run_participants_live(s);
   std::vector<ParticipantResult> results(static_cast<std::size_t>(s.subjects));
   std::atomic<int> next{1};
   Progress progress(subjects_in_shard(s));
@@ -372,7 +329,7 @@ std::vector<ParticipantResult> run_participants(const Study& s) {
     for (int i = next++; i <= s.subjects; i = next++) {
       if (!in_shard(s, i)) continue;
       try {
-        results[static_cast<std::size_t>(i - 1)] = run_participant(s, i);
+        results[static_cast<std::size_t>(i - 1)] = run_participant(s, i, nullptr);
         progress.done(i, results[static_cast<std::size_t>(i - 1)]);
       } catch (...) {
         const std::lock_guard<std::mutex> lock(error_mutex);
@@ -406,28 +363,63 @@ void add_experiment_options(CLI::App& app, ExperimentOptions& o) {
                  "I/N: play only the I-th of N disjoint parts of the participants (join the "
                  "parts with hapticboard merge; docs/cluster.md)")
       ->type_name("I/N");
-  app.add_flag("--resume", o.resume, "go on with the study in --out at its first unplayed block");
+  app.add_option("--stylus", o.stylus,
+                 "simulated (default) or udp:PORT: a person at a device, with --realtime "
+                 "(docs/experiments.md, \"A study with people\")")
+      ->type_name("KIND");
+  app.add_flag("--realtime", o.realtime,
+               "play in wall-clock time, one participant at a time, the operator told what "
+               "comes next on the terminal and the breaks timed");
+  app.add_option("--bind", o.bind, "the address a udp:PORT device listens on (default 127.0.0.1)")
+      ->type_name("ADDRESS");
+  app.add_option("--level", o.level, "the study's level (default: the design's game's level)")
+      ->type_name("PATH");
+  app.add_option("--config", o.config, "JSON file overriding model parameters (docs/config.md)")
+      ->type_name("PATH");
+  app.add_flag("--resume", o.resume,
+               "go on with the study in --out: at its first unplayed block, or in real time at "
+               "its first unfinished trial");
+}
+
+// a study in real time stopped by a failed block (a device gone silent)
+int stopped_study() {
+  std::fprintf(stderr,
+               "hapticboard: the study stopped on a block that failed (see its events); every "
+               "finished trial is kept: go on with hapticboard experiment ... --resume\n");
+  return kExitRuntime;
 }
 
 int do_experiment(const ExperimentOptions& o) {
   catch_interrupts();
   const Study s = parse_study(o);
+  check_setup(s);
   open_study(s);
-  const std::vector<ParticipantResult> results = run_participants(s);
+  std::vector<ParticipantResult> results;
+  try {
+    results = run_participants(s);
+  } catch (const std::runtime_error& e) {
+    if (!s.realtime || dynamic_cast<const InputError*>(&e) != nullptr) throw;
+    std::fprintf(stderr, "hapticboard: %s\n", e.what());
+    return stopped_study();
+  }
   std::vector<Row> rows;
+  bool interrupted_study = false;
   bool stopped = false;
   int failed = 0;
   for (const ParticipantResult& r : results) {
-    stopped = stopped || r.interrupted;
+    interrupted_study = interrupted_study || r.interrupted;
+    stopped = stopped || r.stopped;
     failed += r.failed_blocks;
     rows.insert(rows.end(), r.rows.begin(), r.rows.end());
   }
-  if (stopped) {
+  if (interrupted_study) {
     std::fprintf(stderr,
-                 "hapticboard: interrupted; every block played is kept: go on with "
-                 "hapticboard experiment ... --resume\n");
+                 "hapticboard: interrupted; every %s played is kept: go on with "
+                 "hapticboard experiment ... --resume\n",
+                 s.realtime ? "trial" : "block");
     return kExitInterrupted;
   }
+  if (stopped) return stopped_study();
   AtomicFile csv((s.dir / "trials.csv").string());
   csv.write(tidy_csv(rows));
   csv.commit();

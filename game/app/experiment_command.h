@@ -1,9 +1,11 @@
 #pragma once
 // `hapticboard experiment`: a study of the thesis's protocols (exp1, exp2)
-// with simulated participants, one folder per participant, a manifest, and
-// one tidy CSV of every trial (DIR/trials.csv). Design: docs/experiments.md.
+// with simulated participants, or with people at a device in real time, one
+// folder per participant, a manifest, and one tidy CSV of every trial
+// (DIR/trials.csv). Design: docs/experiments.md.
 
 #include <cstdint>
+#include <set>
 #include <string>
 
 namespace CLI {
@@ -21,6 +23,12 @@ struct ExperimentOptions {
   std::string persona = "novice";
   std::string shard;  // I/N: the I-th of N disjoint parts of the participants
   bool resume = false;
+  std::string stylus = "simulated";  // or udp:PORT, with realtime
+  bool realtime = false;
+  std::string bind = "127.0.0.1";
+  std::string level;
+  std::string config;
+  std::set<std::string> given;  // the options given, by name (cli.cpp)
 };
 
 void add_experiment_options(CLI::App& app, ExperimentOptions& o);

@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include "game/app/batch_runner.h"
+#include "game/app/device_session.h"
 #include "game/app/event_log.h"
 #include "game/app/exit_status.h"
 #include "game/app/interrupt.h"
@@ -25,7 +26,6 @@
 #include "game/frame_state.h"
 #include "game/input_error.h"
 #include "game/text_file.h"
-#include "haptics/udp_device.h"
 
 namespace hb::game::app {
 namespace {
@@ -44,7 +44,7 @@ std::pair<double, double> parse_thresholds(const std::string& text) {
 }
 
 bool is_udp(const RunOptions& o) {
-  return o.choices.stylus.rfind("udp:", 0) == 0;
+  return is_udp_stylus(o.choices.stylus);
 }
 
 // an option that does nothing in this run is refused, naming the conflict
@@ -125,98 +125,6 @@ void report(const RunOptions& o, const RunStats& stats, double dt_s, double wall
   }
 }
 
-// risk: shorter jerks the hand when a run starts with the springs stretched;
-// longer leaves the first second of a game weak (docs/realtime.md)
-constexpr double kStartRamp_s = 1.0;
-
-// the stylus of a run; the servo step limits and ramps its force
-struct Device {
-  OwnedStylus owned;
-  haptics::UdpDevice* udp = nullptr;
-  std::optional<haptics::UdpDeviceCounters> counters;  // after the run, of a udp device
-  DeviceIo io() const { return owned.io(); }
-};
-
-std::uint16_t udp_port(const std::string& spec) {
-  return static_cast<std::uint16_t>(parse_whole(spec.substr(4), "--stylus udp:PORT", 1, 65535));
-}
-
-Device make_device(const RunOptions& o, const ServoParams& params) {
-  Device d;
-  const ModelParams& m = params.model;
-  if (!is_udp(o)) {
-    d.owned = make_stylus(o.choices, params);
-    return d;
-  }
-  haptics::UdpDeviceParams up;
-  up.port = udp_port(o.choices.stylus);
-  up.bind_address = o.bind;
-  up.mapping = haptics::make_workspace_mapping(up.limits, m.board.width_u, m.board.depth_u);
-  try {
-    auto udp = std::make_unique<haptics::UdpDevice>(up);
-    d.udp = udp.get();
-    d.owned.stylus = std::move(udp);
-  } catch (const std::exception& e) {
-    throw InputError("", 0, "--stylus", e.what());
-  }
-  return d;
-}
-
-nlohmann::json realtime_json(const RealtimeStats& rt) {
-  const haptics::TimingReport& t = rt.timing;
-  return {{"period_mean_us", t.period_mean_us},
-          {"period_error_p50_us", t.period_error_p50_us},
-          {"period_error_p99_us", t.period_error_p99_us},
-          {"period_error_max_us", t.period_error_max_us},
-          {"jitter_max_us", t.jitter_max_us},
-          {"overruns", t.overruns},
-          {"skipped_deadlines", t.skipped_deadlines},
-          {"ticks", t.ticks},
-          {"ring_dropped", rt.ring_dropped},
-          {"fifo", rt.scheduling.fifo},
-          {"priority", rt.scheduling.priority},
-          {"cpu", rt.scheduling.cpu},
-          {"other_cpus", rt.other_cpus},
-          {"watchdog_fires", rt.watchdog_fires}};
-}
-
-// what the network device received and dropped (docs/device-protocol.md)
-nlohmann::json udp_json(const haptics::UdpDeviceCounters& c) {
-  return {{"received", c.received},
-          {"malformed", c.malformed},
-          {"non_finite", c.non_finite},
-          {"out_of_workspace", c.out_of_workspace},
-          {"stale", c.stale},
-          {"dropped", c.dropped()},
-          {"lost", c.lost},
-          {"sent", c.sent},
-          {"send_errors", c.send_errors}};
-}
-
-RunStats play(const RunOptions& o, const RunSetup& setup, ServoState& state, Device& d,
-              const RunLimits& limits, const RunOutputs& outputs, RealtimeStats& rt) {
-  if (d.udp != nullptr) {
-    d.udp->start();
-    if (!d.udp->wait_for_first_packet(std::chrono::seconds(10))) {
-      throw std::runtime_error("no packet from the device on port " +
-                               std::to_string(d.udp->port()) + " within 10 s");
-    }
-  }
-  if (!o.realtime) return run_batch(setup.params, state, d.io(), limits, outputs);
-  haptics::UdpDevice* udp = d.udp;
-  DeviceHooks hooks;
-  if (udp != nullptr) {
-    hooks.timed_out = [udp] { return udp->timed_out(); };
-    hooks.hold_zero_force = [udp] { udp->hold_zero_force(); };
-  }
-  RunStats stats = run_realtime(setup.params, state, d.io(), limits, outputs, hooks, rt);
-  if (udp != nullptr) {
-    udp->stop();
-    d.counters = udp->counters();
-  }
-  return stats;
-}
-
 // every path the run reads, and every path it writes
 void check_paths(const RunOptions& o, const RunSetup& setup) {
   std::vector<NamedPath> inputs{{"--level", setup.level.source, PathKind::kFile}};
@@ -274,8 +182,7 @@ void close_outputs(const RunOptions& o, const RunSetup& setup, const RunStats& s
   if (out.events) out.events->commit();
   if (!out.summary) return;
   nlohmann::json summary = summary_json(o.choices, setup, stats);
-  if (o.realtime) summary["realtime"] = realtime_json(rt);
-  if (device.counters) summary["realtime"]["udp"] = udp_json(*device.counters);
+  if (o.realtime) summary["realtime"] = realtime_json(rt, device);
   write_summary(*out.summary, summary);
 }
 
@@ -425,20 +332,15 @@ int do_run(RunOptions& o) {
   RealtimeStats rt;
   // before the device's I/O thread, the renderer, ffmpeg and the writer exist
   if (o.realtime) rt.other_cpus = keep_off_servo_core();
-  Device device = make_device(o, setup.params);
-  // the force limit is the device's own; the start ramp protects a hand on a
-  // real device (or in real time), while a simulated hand in simulated time
-  // would only run away from an unfelt spring during it (docs/realtime.md)
-  const double ramp_s = o.realtime || device.udp != nullptr ? kStartRamp_s : 0.0;
-  setup.params.safety = haptics::make_force_safety_params(device.owned.stylus->limits(), ramp_s,
-                                                          setup.params.model.negotiation.dt_s);
+  Device device = make_device(o.choices, o.bind, setup.params);
+  apply_device_safety(setup.params, device, o.realtime);
   Outputs out;
   open_outputs(o, setup, out);
   ServoState state(setup.params);
   const auto start = std::chrono::steady_clock::now();
   const RunOutputs outputs{out.log.get(), out.events ? &*out.events : nullptr,
                            out.video ? &*out.video : nullptr};
-  const RunStats stats = play(o, setup, state, device, limits, outputs, rt);
+  const RunStats stats = play_on_device(setup, state, device, o.realtime, limits, outputs, rt);
   close_outputs(o, setup, stats, rt, device, out);
   const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - start;
   report(o, stats, setup.params.model.negotiation.dt_s, wall.count());

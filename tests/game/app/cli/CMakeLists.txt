@@ -22,3 +22,8 @@ add_dependencies(measure_cli_test hapticboard)
 hb_add_test(experiment_cli_test SOURCES experiment_cli_test.cpp cli_harness.cpp LIBS hb_app
   LABELS experiment)
 add_dependencies(experiment_cli_test hapticboard)
+# the experiment in real time, as an operator runs it (about 3 minutes of
+# wall-clock play; not serial: it checks the protocol, not the timing)
+hb_add_test(experiment_live_test SOURCES experiment_live_test.cpp cli_harness.cpp LIBS hb_app
+  LABELS experiment realtime)
+add_dependencies(experiment_live_test hapticboard)

@@ -63,6 +63,24 @@ TEST(ExperimentCli, AnInterruptedStudyResumesToTheSameTrials) {
   std::filesystem::remove_all(dir);
 }
 
+// a crash (SIGKILL, no chance to clean up) at a moment drawn from the test's
+// seed: the blocks saved are kept, the one being played is played again
+TEST(ExperimentCli, AStudyKilledAtARandomMomentResumesToTheSameTrials) {
+  const auto dir = fresh_dir("exp2_kill");
+  ASSERT_EQ(run_hapticboard(kExp2 + quoted(dir / "whole")).status, 0);
+  const unsigned seed = static_cast<unsigned>(::testing::UnitTest::GetInstance()->random_seed());
+  const int after_ms = 500 + static_cast<int>(seed % 5500);
+  const int pid = spawn_hapticboard(kExp2 + quoted(dir / "cut"));
+  ::usleep(static_cast<useconds_t>(after_ms) * 1000);
+  ::kill(pid, SIGKILL);
+  wait_exit_status(pid);
+  const Result resumed = run_hapticboard(kExp2 + quoted(dir / "cut") + " --resume");
+  ASSERT_EQ(resumed.status, 0) << "killed after " << after_ms << " ms: " << resumed.err;
+  EXPECT_EQ(read_file(dir / "cut" / "trials.csv"), read_file(dir / "whole" / "trials.csv"))
+      << "killed after " << after_ms << " ms";
+  std::filesystem::remove_all(dir);
+}
+
 TEST(ExperimentCli, Exp1PlaysACalibrationGameBeforeEachBlockOfRoleExchange) {
   const auto dir = fresh_dir("exp1");
   const Result r = run_hapticboard("experiment --design exp1 --out " + quoted(dir / "s"));

@@ -35,6 +35,31 @@ void names(std::vector<BadCase>& out) {
   out.push_back({"exp_persona_word", {}, kExp + "--persona wizard", {"--persona", "wizard"}});
 }
 
+// a study with people: the stylus and what goes with it
+void people(std::vector<BadCase>& out) {
+  out.push_back({"exp_stylus_word", {}, kExp + "--stylus mouse", {"--stylus", "mouse"}});
+  out.push_back({"exp_stylus_scripted", {}, kExp + "--stylus scripted:x.csv", {"--stylus"}});
+  out.push_back({"exp_stylus_port_zero", {}, kExp + "--stylus udp:0 --realtime", {"--stylus"}});
+  out.push_back({"exp_stylus_port_word", {}, kExp + "--stylus udp:dev --realtime", {"--stylus"}});
+  out.push_back(
+      {"exp_udp_not_realtime", {}, kExp + "--stylus udp:47999", {"--stylus", "--realtime"}});
+  out.push_back({"exp_udp_persona",
+                 {},
+                 kExp + "--stylus udp:47999 --realtime --persona expert",
+                 {"--persona", "simulated"}});
+  out.push_back({"exp_bind_simulated", {}, kExp + "--bind 0.0.0.0", {"--bind", "udp"}});
+  out.push_back({"exp_realtime_jobs", {}, kExp + "--realtime --jobs 2", {"--jobs", "one"}});
+  out.push_back({"exp_level_missing", {}, kExp + "--level @nothing.json", {"nothing.json"}});
+  out.push_back({"exp_level_other_game",
+                 {},
+                 "experiment --design exp1 --out @s --level {src}/assets/levels/modified.json",
+                 {"modified.json", "game"}});
+  out.push_back({"exp_config_bad_key",
+                 {{"c.json", "{\"negotiation\": {\"k_on\": 1}}"}},
+                 kExp + "--config @c.json",
+                 {"c.json", "k_on"}});
+}
+
 void folders(std::vector<BadCase>& out) {
   out.push_back({"exp_out_not_empty", {{"s/mine.txt", "mine"}}, kExp, {"--out", "not empty"}});
   out.push_back({"exp_out_is_file", {{"s", "a file"}}, kExp, {"--out", "existing file"}});
@@ -90,6 +115,7 @@ std::vector<BadCase> study_cases() {
   numbers(out);
   names(out);
   folders(out);
+  people(out);
   logs(out);
   merges(out);
   return out;

@@ -138,7 +138,9 @@ std::string table_scale(const Scale& s, bool per_condition) {
 
 std::string numbered_scale(const Scale& s, bool per_condition) {
   std::string points;
-  for (int v = s.min; v <= s.max; ++v) points += "( " + std::to_string(v) + " ) ";
+  for (int v = s.min; v <= s.max; ++v) {
+    points += (points.empty() ? "( " : " ( ") + std::to_string(v) + " )";
+  }
   std::string anchors;
   for (const std::string& a : s.labels) anchors += (anchors.empty() ? "" : ", ") + a;
   std::string out;

@@ -14,20 +14,20 @@ kConditionOrder <- c("NG", "EC", "RE", "VHC", "CRA", "WPRA", "DPRA")
 thesis_groups <- function(design) {
   if (identical(design, "exp1")) {
     return(list(
-      list(title = "Task performance", table = "Paired t-tests (thesis §3.3.4)", figure = "3.10",
+      list(title = "Task performance", table = c("", ""), figure = "3.10",
            measures = c("completion_time_s", "path_deviation_u2", "path_length_u", "itae_u_s2")),
-      list(title = "Energy on the HIP-NIP spring", table = "Paired t-tests (thesis §3.3.4)",
+      list(title = "Energy on the HIP-NIP spring", table = c("", ""),
            figure = "3.11", measures = c("spring_energy_N_u_s"))))
   }
   if (identical(design, "exp2")) {
     return(list(
-      list(title = "Task performance", table = "3.1, 3.2", figure = "3.20",
+      list(title = "Task performance", table = c("3.1", "3.2"), figure = "3.20",
            measures = c("completion_time_s", "faults")),
-      list(title = "Consumed energy", table = "3.3, 3.4", figure = "3.21(a)",
+      list(title = "Consumed energy", table = c("3.3", "3.4"), figure = "3.21(a)",
            measures = c("e_h_N_u", "e_c_N_u", "e_total_N_u")),
-      list(title = "Work done on the ball", table = "3.5, 3.6", figure = "3.21(b)",
+      list(title = "Work done on the ball", table = c("3.5", "3.6"), figure = "3.21(b)",
            measures = c("w_h_N_u", "w_c_N_u", "w_total_N_u")),
-      list(title = "Efficiency", table = "3.7, 3.8", figure = "3.24",
+      list(title = "Efficiency", table = c("3.7", "3.8"), figure = "3.24",
            measures = c("eta_h", "eta_c", "eta_total"))))
   }
   list()

@@ -21,7 +21,7 @@ report_groups <- function(study) {
   }
   rest <- setdiff(study$measures, unlist(lapply(groups, `[[`, "measures")))
   if (length(rest) > 0) {
-    groups[[length(groups) + 1]] <- list(title = "Measures", table = "", figure = "", measures = rest)
+    groups[[length(groups) + 1]] <- list(title = "Measures", table = c("", ""), figure = "", measures = rest)
   }
   groups
 }
@@ -42,16 +42,16 @@ left_out_warnings <- function(results, what) {
 rule_name <- function(rule) if (rule) "with the outlier rule" else "without the outlier rule"
 
 group_test_blocks <- function(g, results, study, rule) {
-  thesis <- if (nzchar(g$table)) paste0(" (thesis Table ", g$table, ")") else ""
+  cite <- function(k) if (length(g$table) >= k && nzchar(g$table[k])) paste0(" (thesis Table ", g$table[k], ")") else ""
   if (analysis_method(study$design) == "ttest") {
     return(list(block_table(ttest_table(results, g$measures),
                             paste0(g$title, ": paired t-tests, ", rule_name(rule)), kStarNote)))
   }
   list(block_table(anova_table(results, g$measures),
-                   paste0(g$title, ": repeated-measures ANOVA, ", rule_name(rule), thesis),
+                   paste0(g$title, ": repeated-measures ANOVA, ", rule_name(rule), cite(1)),
                    "df and p are Huynh-Feldt corrected (HF epsilon given) where Mauchly's test rejects sphericity at p < .05."),
        block_table(pairwise_p_table(results, g$measures, study$conditions),
-                   paste0(g$title, ": pairwise comparisons, Bonferroni-corrected p-values, ", rule_name(rule)),
+                   paste0(g$title, ": pairwise comparisons, Bonferroni-corrected p-values, ", rule_name(rule), cite(2)),
                    kStarNote),
        block_table(pairwise_detail_table(results, g$measures),
                    paste0(g$title, ": pairwise comparisons in full (emmeans), ", rule_name(rule))))

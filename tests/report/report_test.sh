@@ -202,7 +202,10 @@ case_print() {
   grep -q 'Strongly Disagree' "$md" || fail "no scale labels"
   [ "$("$bin" questionnaire print exp2)" = "$(cat "$md")" ] || fail "stdout and --out differ"
   for name in exp1 table nasa-tlx; do
-    "$bin" questionnaire print "$name" | grep -q '^# ' || fail "no form for $name"
+    # (whole output first: grep -q would close the pipe under the writer)
+    local form
+    form=$("$bin" questionnaire print "$name")
+    grep -q '^# ' <<<"$form" || fail "no form for $name"
   done
   "$bin" questionnaire print nasa-tlx --out "$pdf"
   [ "$(head -c 4 "$pdf")" = "%PDF" ] || fail "not a PDF"
@@ -222,8 +225,9 @@ case_installed() {
   (cd "$work/elsewhere" && env -u HAPTICBOARD_ASSETS -u HAPTICBOARD_ANALYSIS \
     "$prefix/bin/hapticboard" report outliers.csv --out rep 2>/dev/null)
   [ -s "$work/elsewhere/rep/report.md" ] || fail "the installed program wrote no report"
-  "$prefix/bin/hapticboard" questionnaire print table | grep -q 'predicting what I will do' ||
-    fail "the installed program printed no form"
+  local form
+  form=$("$prefix/bin/hapticboard" questionnaire print table)
+  grep -q 'predicting what I will do' <<<"$form" || fail "the installed program printed no form"
 }
 
 mkdir -p "$work"

@@ -10,11 +10,15 @@
 #include "game/app/atomic_file.h"
 #include "game/app/device_session.h"
 #include "game/app/event_log.h"
+#include "game/app/log_writer.h"
 #include "game/app/measures_json.h"
 #include "game/app/option_values.h"
+#include "game/app/render_command.h"
 #include "game/app/run_setup.h"
 #include "game/app/summary.h"
 #include "game/app/trial_journal.h"
+#include "game/app/video_output.h"
+#include "game/frame_state.h"
 #include "game/input_error.h"
 #include "game/player/simulated_player.h"
 #include "game/text_file.h"
@@ -137,6 +141,31 @@ json part_record(const BlockRun& b, const Part& part, const RunChoices& c, const
   return r;
 }
 
+// the log and the video of a part whose block holds a chosen trial
+struct PartFiles {
+  std::unique_ptr<LogWriter> log;
+  std::optional<VideoOutput> video;
+};
+
+void open_part_files(const BlockRun& b, const Part& part, const RunSetup& setup, const json& record,
+                     PartFiles& f) {
+  if (b.study.log_trials.chooses(part.block))
+    f.log = open_log(part.base + b.study.log_extension, record);
+  if (b.study.video_trials.chooses(part.block)) {
+    VideoChoices v;
+    v.video_path = part.base + ".mp4";
+    f.video.emplace(v, scene_context(setup, false), setup.params.model.negotiation.dt_s);
+  }
+}
+
+// what was recorded is kept even when the run failed, and marked so
+void close_part_files(const RunStats& stats, PartFiles& f) {
+  if (f.video) f.video->finish(frame_state_of(stats.last));
+  if (!f.log) return;
+  if (stats.end != RunEnd::kTrials) f.log->mark_end(to_string(stats.end), stats.last.t_s);
+  f.log->commit();
+}
+
 struct PartOutcome {
   RunStats stats;
   json summary;
@@ -174,12 +203,17 @@ PartOutcome play_part(const BlockRun& b, const Part& part,
   // practice game inside a run uses (haptics::apply_calibration)
   if (k.seeded_by_practice && practice != nullptr)
     haptics::apply_calibration(setup.params.condition.roles, state.roles, *practice);
+  const json record = part_record(b, part, c, setup);
   EventLog events(part.base + ".events.jsonl");
-  events.write(part_record(b, part, c, setup));
+  events.write(record);
+  PartFiles files;
+  open_part_files(b, part, setup, record, files);
   std::optional<TrialJournal> journal;
   if (b.study.realtime) journal.emplace(journal_path(b).string());
   RunOutputs outputs;
   outputs.events = &events;
+  outputs.log = files.log.get();
+  outputs.video = files.video ? &*files.video : nullptr;
   outputs.force_statistics = collect;
   outputs.trial_done = journal_writer(journal ? &*journal : nullptr, part.number, collect);
   const double dt = setup.params.model.negotiation.dt_s;
@@ -187,6 +221,7 @@ PartOutcome play_part(const BlockRun& b, const Part& part,
   PartOutcome out;
   RealtimeStats rt;
   out.stats = play_on_device(setup, state, device, b.study.realtime, limits, outputs, rt);
+  close_part_files(out.stats, files);
   events.commit();
   out.summary = summary_json(c, setup, out.stats);
   if (b.study.realtime) out.summary["realtime"] = realtime_json(rt, device);

@@ -106,6 +106,13 @@ Study parse_study(const ExperimentOptions& o) {
   s.config_path = o.config;
   parse_shard(o.shard, s);
   parse_stylus(o, s);
+  s.log_trials = parse_trial_selection(o.log_trials, "--log-trials");
+  s.video_trials = parse_trial_selection(o.video_trials, "--video-trials");
+  if (o.log_format != "csv" && o.log_format != "csv.zst" && o.log_format != "h5") {
+    throw InputError("", 0, "--log-format",
+                     "expected csv, csv.zst or h5, got " + quote(o.log_format));
+  }
+  s.log_extension = "." + o.log_format;
   return s;
 }
 
@@ -376,6 +383,15 @@ void add_experiment_options(CLI::App& app, ExperimentOptions& o) {
       ->type_name("PATH");
   app.add_option("--config", o.config, "JSON file overriding model parameters (docs/config.md)")
       ->type_name("PATH");
+  app.add_option("--log-trials", o.log_trials,
+                 "the trials whose block gets a 1 kHz log: all, practice, evaluation, post, a "
+                 "condition (EC) or CONDITION:TRIAL (EC:5), comma-separated (default none)")
+      ->type_name("LIST");
+  app.add_option("--video-trials", o.video_trials,
+                 "the trials whose block gets an H.264 video, as --log-trials (default none)")
+      ->type_name("LIST");
+  app.add_option("--log-format", o.log_format, "the logs' format: h5 (default), csv.zst or csv")
+      ->type_name("EXT");
   app.add_flag("--resume", o.resume,
                "go on with the study in --out: at its first unplayed block, or in real time at "
                "its first unfinished trial");

@@ -28,6 +28,9 @@ struct ExperimentOptions {
   std::string bind = "127.0.0.1";
   std::string level;
   std::string config;
+  std::string log_trials;    // the trials whose blocks get a log
+  std::string video_trials;  // ... and a video
+  std::string log_format = "h5";
   std::set<std::string> given;  // the options given, by name (cli.cpp)
 };
 

@@ -1,10 +1,67 @@
 #include "game/app/experiment_study.h"
 
+#include <algorithm>
 #include <cstdio>
 
+#include "game/input_error.h"
 #include "haptics/splitmix64.h"
 
 namespace hb::game::app {
+namespace {
+
+bool is_phase(const std::string& s) {
+  return s == "practice" || s == "evaluation" || s == "post";
+}
+
+bool is_condition(const std::string& s) {
+  return s == "NG" || s == "EC" || s == "RE" || s == "VHC";
+}
+
+// COND:N, N a whole number from 1
+bool is_condition_trial(const std::string& s) {
+  const std::size_t colon = s.find(':');
+  if (colon == std::string::npos || !is_condition(s.substr(0, colon))) return false;
+  const std::string n = s.substr(colon + 1);
+  return !n.empty() && n.size() <= 4 && n.find_first_not_of("0123456789") == std::string::npos &&
+         std::stoi(n) >= 1;
+}
+
+bool chooses_item(const std::string& item, const Block& k) {
+  if (item == "all") return true;
+  if (is_phase(item)) return item == to_string(k.phase);
+  const std::size_t colon = item.find(':');
+  if (item.substr(0, colon) != to_string(k.condition)) return false;
+  if (colon == std::string::npos) return true;
+  const int n = std::stoi(item.substr(colon + 1));
+  return n >= k.first_trial && n < k.first_trial + k.trials;
+}
+
+}  // namespace
+
+bool TrialSelection::chooses(const Block& block) const {
+  for (const std::string& item : items) {
+    if (chooses_item(item, block)) return true;
+  }
+  return false;
+}
+
+TrialSelection parse_trial_selection(const std::string& text, const char* option) {
+  TrialSelection sel;
+  std::size_t begin = 0;
+  while (begin <= text.size() && !text.empty()) {
+    const std::size_t comma = std::min(text.find(',', begin), text.size());
+    const std::string item = text.substr(begin, comma - begin);
+    if (item != "all" && !is_phase(item) && !is_condition(item) && !is_condition_trial(item)) {
+      throw InputError("", 0, option,
+                       "expected all, practice, evaluation, post, a condition (NG, EC, RE, VHC) "
+                       "or CONDITION:TRIAL, comma-separated, got " +
+                           quote(item));
+    }
+    sel.items.push_back(item);
+    begin = comma + 1;
+  }
+  return sel;
+}
 
 std::uint64_t subject_seed(std::uint64_t study_seed, int subject) {
   std::uint64_t state =

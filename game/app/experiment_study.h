@@ -6,11 +6,25 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "game/app/experiment_design.h"
 #include "game/player/personas.h"
 
 namespace hb::game::app {
+
+// the trials whose blocks get a log or a video (--log-trials, --video-trials):
+// `all`, a phase (`practice`, `evaluation`, `post`), a condition (`EC`), or a
+// condition's trial (`EC:5`), comma-separated; empty: none
+struct TrialSelection {
+  std::vector<std::string> items;
+  bool any() const noexcept { return !items.empty(); }
+  // whether one of the block's trials (`first`.. `first + count - 1`) is chosen
+  bool chooses(const Block& block) const;
+};
+
+// throws InputError naming `option`
+TrialSelection parse_trial_selection(const std::string& text, const char* option);
 
 struct Study {
   Design design = Design::kExp2;
@@ -31,6 +45,10 @@ struct Study {
   // the study's own level and config (default: the design's game's level)
   std::string level_path;
   std::string config_path;
+  // the blocks that get a log (in `log_extension`'s format) or a video
+  TrialSelection log_trials;
+  TrialSelection video_trials;
+  std::string log_extension = ".h5";
 };
 
 inline bool simulated(const Study& s) {

@@ -142,6 +142,7 @@ RunChoices recorded_choices(const RecordedRun& r) {
   }
   c.condition = r.condition;
   c.seed = r.seed;
+  c.first_order = r.first_order;
   c.stylus = "simulated";
   return c;
 }

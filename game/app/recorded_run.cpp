@@ -79,6 +79,11 @@ void read_run_record(const EventLine& e, RecordedRun& r) {
   if (e.has("config_hash")) r.config_hash = e.text("config_hash");
   r.condition = e.text("condition");
   r.seed = e.unsigned_integer("seed");
+  if (e.has("first_order")) {
+    const std::uint64_t first = e.unsigned_integer("first_order");
+    if (first > 1000000) e.fail("first_order", "expected a whole number 0..1000000");
+    r.first_order = static_cast<int>(first);
+  }
 }
 
 void read_line(const EventLine& e, int line, RecordedRun& r) {

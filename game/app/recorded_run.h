@@ -21,6 +21,7 @@ struct RecordedRun {
   std::string config_hash;
   std::string condition;
   std::uint64_t seed = 1;
+  int first_order = 0;            // the target order of the first trial (an experiment's block)
   std::vector<int> trial_starts;  // the trial numbers of the trial_start events, in order
   std::vector<std::pair<double, std::string>> messages;
   double last_t_s = 0.0;

@@ -54,6 +54,7 @@ void apply_recorded(const RecordedRun& r, RenderChoices& c) {
                          " is a level of the other");
   }
   c.run.seed = r.seed;
+  c.run.first_order = r.first_order;
 }
 
 // the log must be of this level: its ball starts at the level's start and

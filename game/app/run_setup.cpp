@@ -139,6 +139,8 @@ nlohmann::json run_record(const RunChoices& c, const RunSetup& setup) {
     r["config_file"] = absolute_path(c.config_path);
     r["config_hash"] = file_hash(c.config_path);
   }
+  // an experiment's later blocks start at a later target order
+  if (c.first_order != 0) r["first_order"] = c.first_order;
   return r;
 }
 

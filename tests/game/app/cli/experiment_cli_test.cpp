@@ -69,8 +69,10 @@ TEST(ExperimentCli, AStudyKilledAtARandomMomentResumesToTheSameTrials) {
   const auto dir = fresh_dir("exp2_kill");
   ASSERT_EQ(run_hapticboard(kExp2 + quoted(dir / "whole")).status, 0);
   const unsigned seed = static_cast<unsigned>(::testing::UnitTest::GetInstance()->random_seed());
-  const int after_ms = 500 + static_cast<int>(seed % 5500);
+  const int after_ms = static_cast<int>(seed % 5000);
   const int pid = spawn_hapticboard(kExp2 + quoted(dir / "cut"));
+  // from the moment the study exists (before it, there is nothing to resume)
+  while (!std::filesystem::exists(dir / "cut" / "manifest.json")) ::usleep(20 * 1000);
   ::usleep(static_cast<useconds_t>(after_ms) * 1000);
   ::kill(pid, SIGKILL);
   wait_exit_status(pid);
@@ -78,6 +80,40 @@ TEST(ExperimentCli, AStudyKilledAtARandomMomentResumesToTheSameTrials) {
   ASSERT_EQ(resumed.status, 0) << "killed after " << after_ms << " ms: " << resumed.err;
   EXPECT_EQ(read_file(dir / "cut" / "trials.csv"), read_file(dir / "whole" / "trials.csv"))
       << "killed after " << after_ms << " ms";
+  std::filesystem::remove_all(dir);
+}
+
+// --log-trials and --video-trials: the blocks holding a chosen trial get a log
+// (measured offline to the summary's numbers) or a video; the others none
+TEST(ExperimentCli, OnlyTheBlocksOfTheChosenTrialsGetALogOrAVideo) {
+  const auto dir = fresh_dir("exp2_logs");
+  const std::string level = std::string(HB_SOURCE_DIR) + "/tests/game/app/cli/quick_modified.json";
+  const Result r = run_hapticboard(
+      "experiment --design exp2 --level " + quoted(std::filesystem::path(level)) + " --out " + quoted(dir / "s") +
+      " --log-trials post,EC:5 --log-format csv.zst --video-trials practice");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto s = dir / "s" / "s001";
+  for (const char* b : {"b02_evaluation_EC", "b05_post_EC", "b06_post_RE", "b07_post_VHC"})
+    EXPECT_TRUE(std::filesystem::exists(s / (std::string(b) + ".csv.zst"))) << b;
+  for (const char* b : {"b01_practice_NG", "b03_evaluation_RE", "b04_evaluation_VHC"})
+    EXPECT_FALSE(std::filesystem::exists(s / (std::string(b) + ".csv.zst"))) << b;
+  EXPECT_GT(std::filesystem::file_size(s / "b01_practice_NG.mp4"), 1000u);
+  EXPECT_FALSE(std::filesystem::exists(s / "b02_evaluation_EC.mp4"));
+  // the log of a later block (its orders start at trial 6) measures as the block did
+  for (const char* b : {"b02_evaluation_EC", "b06_post_RE"}) {
+    const Result m =
+        run_hapticboard("measure " + quoted(s / (std::string(b) + ".csv.zst")) + " --events " +
+                        quoted(s / (std::string(b) + ".events.jsonl")) + " --format json");
+    ASSERT_EQ(m.status, 0) << m.err;
+    const auto trials =
+        nlohmann::json::parse(read_file(s / (std::string(b) + ".summary.json")))["trials"];
+    std::size_t i = 0;
+    for (std::size_t at = 0; at < m.out.size(); at = m.out.find('\n', at) + 1, ++i) {
+      ASSERT_LT(i, trials.size()) << b;
+      EXPECT_EQ(nlohmann::json::parse(m.out.substr(at, m.out.find('\n', at) - at)), trials[i]) << b;
+    }
+    EXPECT_EQ(i, trials.size()) << b;
+  }
   std::filesystem::remove_all(dir);
 }
 

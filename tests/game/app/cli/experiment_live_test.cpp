@@ -27,10 +27,8 @@ namespace {
 namespace fs = std::filesystem;
 const std::string kSource = HB_SOURCE_DIR;
 
-const char* kQuickLevel = R"({"name": "quick", "game": "modified",
-  "board": {"width_u": 40, "depth_u": 40},
-  "cylinders": [{"centre_u": [6, 0], "radius_u": 3}],
-  "via_points": [[[3, 0], [6, 0], [3, 0]]]})";
+// one target near the ball's start: a trial takes about 6 s
+const std::string kQuickLevel = kSource + "/tests/game/app/cli/quick_modified.json";
 
 std::size_t lines_in(const fs::path& path) {
   if (!fs::exists(path)) return 0;
@@ -57,10 +55,9 @@ struct LiveStudy {
   fs::path dir = fresh_dir("live_study");
   std::string args;
   LiveStudy() {
-    write_file(dir / "quick.json", kQuickLevel);
     // the operator's Enters: more than the study asks for
     write_file(dir / "enter.txt", std::string(200, '\n'));
-    args = "experiment --design exp2 --realtime --level " + quoted(dir / "quick.json") + " --out " +
+    args = "experiment --design exp2 --realtime --level " + quoted(fs::path(kQuickLevel)) + " --out " +
            quoted(dir / "s") + " < " + quoted(dir / "enter.txt");
   }
   ~LiveStudy() { fs::remove_all(dir); }

@@ -54,6 +54,11 @@ void people(std::vector<BadCase>& out) {
                  {},
                  "experiment --design exp1 --out @s --level {src}/assets/levels/modified.json",
                  {"modified.json", "game"}});
+  out.push_back({"exp_log_trials_word", {}, kExp + "--log-trials some", {"--log-trials", "some"}});
+  out.push_back({"exp_log_trials_zero", {}, kExp + "--log-trials EC:0", {"--log-trials", "EC:0"}});
+  out.push_back({"exp_log_trials_empty_item", {}, kExp + "--log-trials EC,,RE", {"--log-trials"}});
+  out.push_back({"exp_video_trials_phase", {}, kExp + "--video-trials warmup", {"--video-trials"}});
+  out.push_back({"exp_log_format_word", {}, kExp + "--log-format txt", {"--log-format", "txt"}});
   out.push_back({"exp_config_bad_key",
                  {{"c.json", "{\"negotiation\": {\"k_on\": 1}}"}},
                  kExp + "--config @c.json",

@@ -27,3 +27,6 @@ add_dependencies(experiment_cli_test hapticboard)
 hb_add_test(experiment_live_test SOURCES experiment_live_test.cpp cli_harness.cpp LIBS hb_app
   LABELS experiment realtime)
 add_dependencies(experiment_live_test hapticboard)
+# pandas reads the .csv.zst log as it is (python3-pandas, python3-zstandard)
+hb_add_test(log_pandas_test SOURCES log_pandas_test.cpp cli_harness.cpp LIBS hb_app)
+add_dependencies(log_pandas_test hapticboard)

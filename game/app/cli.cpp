@@ -80,7 +80,7 @@ int run_cli(int argc, char** argv) {
   CLI::App* render = add_render(app, render_options);
   ExperimentOptions experiment_options;
   CLI::App* experiment = app.add_subcommand(
-      "experiment", "a study of the thesis's protocols with simulated participants");
+      "experiment", "a study of the thesis's protocols, with simulated participants or people");
   add_experiment_options(*experiment, experiment_options);
   MergeOptions merge_options;
   CLI::App* merge = app.add_subcommand("merge", "join the shards of an experiment");

@@ -353,23 +353,7 @@ std::vector<ParticipantResult> run_participants(const Study& s) {
   return results;
 }
 
-}  // namespace
-
-void add_experiment_options(CLI::App& app, ExperimentOptions& o) {
-  app.add_option("--design", o.design, "exp1 (thesis §3.3) or exp2 (§3.4)")->required();
-  app.add_option("--subjects", o.subjects, "simulated participants, 1..9999 (default 1)")
-      ->type_name("N");
-  app.add_option("--out", o.out_dir, "the study's folder (new, or --resume)")->required();
-  app.add_option("--seed", o.seed, "the study's seed, 0..2^64-1 (default 1)");
-  app.add_option("--jobs", o.jobs, "participants played at once, 1..256 (default 1)")
-      ->type_name("J");
-  app.add_option("--persona", o.persona,
-                 "the participants' persona: novice (default), expert, dominant, submissive, "
-                 "unaware; each draws its own parameters from the seed");
-  app.add_option("--shard", o.shard,
-                 "I/N: play only the I-th of N disjoint parts of the participants (join the "
-                 "parts with hapticboard merge; docs/cluster.md)")
-      ->type_name("I/N");
+void add_people_options(CLI::App& app, ExperimentOptions& o) {
   app.add_option("--stylus", o.stylus,
                  "simulated (default) or udp:PORT: a person at a device, with --realtime "
                  "(docs/experiments.md, \"A study with people\")")
@@ -379,6 +363,9 @@ void add_experiment_options(CLI::App& app, ExperimentOptions& o) {
                "comes next on the terminal and the breaks timed");
   app.add_option("--bind", o.bind, "the address a udp:PORT device listens on (default 127.0.0.1)")
       ->type_name("ADDRESS");
+}
+
+void add_file_options(CLI::App& app, ExperimentOptions& o) {
   app.add_option("--level", o.level, "the study's level (default: the design's game's level)")
       ->type_name("PATH");
   app.add_option("--config", o.config, "JSON file overriding model parameters (docs/config.md)")
@@ -392,6 +379,26 @@ void add_experiment_options(CLI::App& app, ExperimentOptions& o) {
       ->type_name("LIST");
   app.add_option("--log-format", o.log_format, "the logs' format: h5 (default), csv.zst or csv")
       ->type_name("EXT");
+}
+
+}  // namespace
+
+void add_experiment_options(CLI::App& app, ExperimentOptions& o) {
+  app.add_option("--design", o.design, "exp1 (thesis §3.3) or exp2 (§3.4)")->required();
+  app.add_option("--subjects", o.subjects, "participants, 1..9999 (default 1)")->type_name("N");
+  app.add_option("--out", o.out_dir, "the study's folder (new, or --resume)")->required();
+  app.add_option("--seed", o.seed, "the study's seed, 0..2^64-1 (default 1)");
+  app.add_option("--jobs", o.jobs, "participants played at once, 1..256 (default 1)")
+      ->type_name("J");
+  app.add_option("--persona", o.persona,
+                 "the participants' persona: novice (default), expert, dominant, submissive, "
+                 "unaware; each draws its own parameters from the seed");
+  app.add_option("--shard", o.shard,
+                 "I/N: play only the I-th of N disjoint parts of the participants (join the "
+                 "parts with hapticboard merge; docs/cluster.md)")
+      ->type_name("I/N");
+  add_people_options(app, o);
+  add_file_options(app, o);
   app.add_flag("--resume", o.resume,
                "go on with the study in --out: at its first unplayed block, or in real time at "
                "its first unfinished trial");

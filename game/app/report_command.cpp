@@ -11,7 +11,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include "game/app/atomic_file.h"
 #include "game/app/exit_status.h"
+#include "game/app/log_format.h"
+#include "game/app/log_source.h"
 #include "game/assets_dir.h"
 #include "game/input_error.h"
 
@@ -52,7 +55,8 @@ CLI::App* add_report_command(CLI::App& app, ReportOptions& o) {
   report->add_option("--out", o.out, "the report's folder (default: report/ beside the input)");
   report->add_option("--responses", o.responses,
                      "questionnaire responses (default: responses.csv in the study's folder)");
-  report->add_option("--log", o.log, "a run's --log CSV for the force and role state figure");
+  report->add_option("--log", o.log,
+                     "a run's --log (.csv, .csv.zst or .h5) for the force and role state figure");
   return report;
 }
 
@@ -83,13 +87,51 @@ int run_and_wait(const std::vector<std::string>& argv, const std::string& what_t
   return kExitRuntime;
 }
 
+namespace {
+
+// a compressed log (.csv.zst, .h5) given to the report, as the CSV the R
+// code reads: decoded by the program's own reader into a temporary folder,
+// removed when the report is done
+class DecodedLog {
+ public:
+  explicit DecodedLog(const std::string& log) {
+    const LogFormat format = log.empty() ? LogFormat::kCsv : log_format_of(log);
+    if (format != LogFormat::kCsvZst && format != LogFormat::kH5) return;
+    const std::string text = read_log_text(log);
+    std::string pattern = (fs::temp_directory_path() / "hapticboard-report-XXXXXX").string();
+    if (mkdtemp(pattern.data()) == nullptr)
+      throw std::runtime_error("cannot make a temporary folder");
+    dir_ = pattern;
+    path_ = (fs::path(dir_) / (fs::path(log).stem().string() + ".csv")).string();
+    AtomicFile f(path_);
+    f.write(text);
+    f.commit();
+  }
+  ~DecodedLog() {
+    if (!dir_.empty()) fs::remove_all(dir_);
+  }
+  DecodedLog(const DecodedLog&) = delete;
+  DecodedLog& operator=(const DecodedLog&) = delete;
+  // the CSV to read, or empty when the log was one already
+  const std::string& path() const noexcept { return path_; }
+
+ private:
+  std::string dir_;
+  std::string path_;
+};
+
+}  // namespace
+
 int run_report(const ReportOptions& o) {
   const fs::path script = fs::path(analysis_dir()) / "report.R";
   if (!fs::is_regular_file(script)) {
     throw InputError(script.string(), 0, "",
                      "the report's R code is not there (set HAPTICBOARD_ANALYSIS to its folder)");
   }
-  return run_and_wait(rscript_arguments(o, script.string()), "r-base-core");
+  const DecodedLog decoded(o.log);
+  ReportOptions with_csv = o;
+  if (!decoded.path().empty()) with_csv.log = decoded.path();
+  return run_and_wait(rscript_arguments(with_csv, script.string()), "r-base-core");
 }
 
 }  // namespace hb::game::app

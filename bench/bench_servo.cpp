@@ -10,6 +10,7 @@
 #include <numbers>
 
 #include "game/app/batch_runner.h"
+#include "game/app/log_h5.h"
 #include "game/app/log_writer.h"
 #include "game/app/run_setup.h"
 #include "haptics/scripted_stylus.h"
@@ -67,7 +68,13 @@ void BM_ServoStep(benchmark::State& st) {
 BENCHMARK(BM_ServoStep);
 
 // one benchmark per log format (docs/log-format.md): the writer is chosen by
-// the extension, as `--log PATH` chooses it
+// the extension, as `--log PATH` chooses it. Each repetition runs a whole
+// number of .h5 chunks, so the chunk written every kH5ChunkRows ticks is
+// counted as often as it comes in a run (and the other formats the same
+// ticks); the .h5 writer keeps no chunk cache, so none is left for after
+// the loop
+constexpr benchmark::IterationCount kStepWithLogTicks = 4 * kH5ChunkRows;
+
 void servo_step_with_log(benchmark::State& st, const char* name) {
   const ServoParams sp = bench_params();
   const ModelParams& p = sp.model;
@@ -81,17 +88,17 @@ void servo_step_with_log(benchmark::State& st, const char* name) {
 void BM_ServoStepWithLog(benchmark::State& st) {
   servo_step_with_log(st, "hb_bench_step.csv");
 }
-BENCHMARK(BM_ServoStepWithLog);
+BENCHMARK(BM_ServoStepWithLog)->Iterations(kStepWithLogTicks);
 
 void BM_ServoStepWithLogZst(benchmark::State& st) {
   servo_step_with_log(st, "hb_bench_step.csv.zst");
 }
-BENCHMARK(BM_ServoStepWithLogZst);
+BENCHMARK(BM_ServoStepWithLogZst)->Iterations(kStepWithLogTicks);
 
 void BM_ServoStepWithLogH5(benchmark::State& st) {
   servo_step_with_log(st, "hb_bench_step.h5");
 }
-BENCHMARK(BM_ServoStepWithLogH5);
+BENCHMARK(BM_ServoStepWithLogH5)->Iterations(kStepWithLogTicks);
 
 // a whole minute of simulated play with its log committed; the counter
 // "log_bytes" is the file's size: the bytes per minute of each format

@@ -28,6 +28,9 @@ class H5Handle {
 
   hid_t get() const noexcept { return id_; }
   bool valid() const noexcept { return id_ >= 0; }
+  // gives up the identifier unclosed, for a caller that closes it itself
+  // and needs the result
+  hid_t release() noexcept { return std::exchange(id_, H5I_INVALID_HID); }
   void reset() noexcept {
     if (id_ >= 0 && close_ != nullptr) close_(id_);
     id_ = H5I_INVALID_HID;

@@ -1,15 +1,18 @@
 // The log's writers and their one reader source (game/app/log_writer.h,
 // log_source.h): the same samples written as .csv, .csv.zst and .h5 read
-// back as the same CSV text, so every reader gives the same results.
+// back as the same CSV text, so every reader gives the same results; the
+// .h5 stores a column equal to an earlier one once (log_h5.h).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "game/app/log_csv.h"
+#include "game/app/log_h5.h"
 #include "game/app/log_reader.h"
 #include "game/app/log_source.h"
 #include "game/app/log_writer.h"
@@ -109,6 +112,80 @@ TEST(LogFormats, TheThreeFormatsGiveTheSameFrameStates) {
       ASSERT_EQ(other[k].icon_robot, csv[k].icon_robot) << name << " row " << k;
     }
   }
+  fs::remove_all(dir);
+}
+
+// rows per chunk of the .h5 in the link tests: many chunks from few rows
+constexpr std::size_t kSmallChunk = 1000;
+constexpr int kLinkRows = 5500;
+// tau_l_z leaves tau_l_x in the third chunk, below_z leaves below_x in the
+// last, partial one (written at commit); the cue starts in the third chunk
+constexpr int kTauApartAt = 2500;
+constexpr int kBelowApartAt = 5400;
+constexpr int kCueFrom = 2300;
+
+// columns equal to an earlier one for the whole log or until some chunk,
+// two that part from an earlier one together, and two equal in value but
+// not in unit
+Sample linked_sample_at(int k) {
+  Sample s = sample_at(k);
+  const double k_hn = 0.05 + (k % 300) * 0.001;
+  s.stiffness.k_hn_N_per_u = {k_hn, k_hn};
+  s.roles.tau_low_N = {k * 1e-3, k < kTauApartAt ? k * 1e-3 : -1.0};
+  const double below = (k % 500) / 500.0;
+  s.roles.fraction_below = {below, k < kBelowApartAt ? below : 1.0};
+  // 0 as f_cip_x is, then the cue; f_out_y is always the cue
+  s.roles.cue_y_N = k < kCueFrom ? 0.0 : std::sin(k * 0.1);
+  s.roles.f_out_N = {1.0 / (k + 1), s.roles.cue_y_N, 0.5};
+  s.tilt_rad.x() = k / 7.0;
+  s.roles.tau_high_N.x() = k / 7.0;
+  return s;
+}
+
+std::map<std::string, H5ColumnLayout> layout_by_name(const fs::path& h5) {
+  std::map<std::string, H5ColumnLayout> out;
+  for (const H5ColumnLayout& c : read_h5_layout(h5.string())) out[c.name] = c;
+  return out;
+}
+
+TEST(LogFormats, TheH5StoresAColumnEqualToAnEarlierOneOnceAsAHardLink) {
+  const fs::path dir = fresh_dir("links");
+  const std::unique_ptr<LogWriter> csv = open_log((dir / "a.csv").string(), {});
+  const std::unique_ptr<LogWriter> h5 = open_h5_log((dir / "a.h5").string(), {}, kSmallChunk);
+  for (int k = 0; k < kLinkRows; ++k) {
+    csv->write(linked_sample_at(k));
+    h5->write(linked_sample_at(k));
+  }
+  csv->commit();
+  h5->commit();
+  const auto layout = layout_by_name(dir / "a.h5");
+  ASSERT_EQ(layout.size(), log_columns().size());
+  // equal for the whole log, and the same unit: a second name
+  EXPECT_EQ(layout.at("k_hn_z").same_as, "k_hn_x");
+  EXPECT_EQ(layout.at("f_cip_z").same_as, "f_cip_x");  // both 0 throughout
+  // both were f_cip_x's (0) until the cue started
+  EXPECT_EQ(layout.at("f_out_y").same_as, "cue_y");
+  // apart from some chunk on, or never equal: its own dataset
+  for (const char* own : {"t", "k_hn_x", "tau_l_z", "below_z", "role_z", "cue_y"}) {
+    EXPECT_EQ(layout.at(own).same_as, "") << own;
+  }
+  // equal values in another unit: the "unit" attribute would be wrong
+  EXPECT_EQ(layout.at("tau_u_x").same_as, "");
+  for (const auto& [name, c] : layout) EXPECT_TRUE(c.float64) << name;
+  // and every column reads back as the CSV holds it
+  const std::string text = bytes_of(dir / "a.csv");
+  const std::string from_h5 = read_log_text((dir / "a.h5").string());
+  EXPECT_TRUE(from_h5 == text) << first_difference(from_h5, text);
+  fs::remove_all(dir);
+}
+
+TEST(LogFormats, AnH5OfNoRowsHasEveryColumnAsItsOwnEmptyDataset) {
+  const fs::path dir = fresh_dir("no_rows");
+  open_h5_log((dir / "a.h5").string(), {}, kSmallChunk)->commit();
+  for (const H5ColumnLayout& c : read_h5_layout((dir / "a.h5").string())) {
+    EXPECT_EQ(c.same_as, "") << c.name;
+  }
+  EXPECT_EQ(read_log_text((dir / "a.h5").string()), log_header() + "\n");
   fs::remove_all(dir);
 }
 

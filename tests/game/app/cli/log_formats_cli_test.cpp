@@ -1,7 +1,8 @@
 // The log's three formats as a user meets them (docs/log-format.md): the same
 // run logged as .csv, .csv.zst and .h5 replays the same bytes and renders the
 // same frames; an interrupted .csv.zst still reads and ends with its mark;
-// h5py reads the .h5 (skipped when h5py is missing); bad extensions and
+// h5py reads the .h5, a column equal to an earlier one as a second name of
+// its dataset (skipped when h5py is missing); bad extensions and
 // broken files are refused with exit 2, naming the file.
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -154,10 +155,22 @@ with h5py.File(path_h5, 'r') as f:
     assert f['t'].attrs['unit'] == 's' and f['f_hip_x'].attrs['unit'] == 'N'
     assert f['k_hn_x'].attrs['unit'] == 'N/u' and f['trial'].attrs['unit'] == ''
     assert 'run_ended' not in f.attrs
+    fields = list(zip(*rows))
+    unit = {name: f[name].attrs['unit'] for name in header}
+    address = {name: h5py.h5o.get_info(f[name].id).addr for name in header}
+    own = []
     for i, name in enumerate(header):
         d = f[name]
         assert d.dtype == 'float64' and d.shape == (len(rows),), name
         assert d.compression == 'gzip' and d.shuffle and d.chunks is not None, name
+        # a second name of the first earlier column with its own dataset, the
+        # same unit and the same values (equal fields: the same double)
+        same = [j for j in own if unit[header[j]] == unit[name] and fields[j] == fields[i]]
+        if same:
+            assert address[name] == address[header[same[0]]], (name, header[same[0]])
+        else:
+            assert address[name] not in [address[header[j]] for j in own], name
+            own.append(i)
         values = d[:]
         for r, v in zip(rows, values):
             field = r[i]
@@ -165,14 +178,20 @@ with h5py.File(path_h5, 'r') as f:
                 assert math.isnan(v), (name, v)
             else:
                 assert float(field) == v, (name, field, v)
-print('ok', len(rows))
+# the modified game's one role machine and the cue: stored once
+assert address['f_out_y'] == address['cue_y'] and address['role_z'] == address['role_x']
+assert address['tau_l_z'] == address['tau_l_x'] and address['f_out_x'] != address['f_hip_x']
+print('ok', len(rows), len(own))
 )");
   const fs::path out = dir / "out.txt";
   const std::string cmd = py + " " + quoted(script) + " " + quoted(dir / "log.h5") + " " +
                           quoted(dir / "log.csv") + " > " + quoted(out) + " 2>&1";
   const int status = std::system(cmd.c_str());
   EXPECT_EQ(status, 0) << read_file(out);
-  EXPECT_EQ(read_file(out), "ok 12000\n");
+  // 39 datasets for 49 columns: the modified game's one role machine and
+  // the cue (8 second names), and collected and faults, 0 like target in
+  // these 12 s
+  EXPECT_EQ(read_file(out), "ok 12000 39\n");
   fs::remove_all(dir);
 }
 

@@ -17,6 +17,10 @@ constexpr int kUnlimitedOrders = 1000;
 // how far along its route round the cylinders the controller looks for a
 // point in sight (u; the simulated player's choice, two ball diameters)
 constexpr double kRouteLookahead_u = 16.0;
+// a pit is skipped only when the ball is this far out of its box, far above
+// the rounding of the even-odd test (about 1e-14 u), so that skipping never
+// changes whether the ball is in it (u)
+constexpr double kBoxSlack_u = 1e-9;
 
 const std::vector<int>& order_of(const RulesParams& p, int trial) {
   return p.orders[static_cast<std::size_t>(trial - 1) % p.orders.size()];
@@ -137,13 +141,36 @@ void countdown_rules(const RulesParams& p, RulesState& s, const Eigen::Vector2d&
   }
 }
 
+// the pit's corners' box, grown by the slack
+PitBox box_of(const Pit& pit) {
+  PitBox b{pit.polygon_u.front(), pit.polygon_u.front()};
+  for (const Eigen::Vector2d& c : pit.polygon_u) {
+    b.low_u = b.low_u.cwiseMin(c);
+    b.high_u = b.high_u.cwiseMax(c);
+  }
+  b.low_u.array() -= kBoxSlack_u;
+  b.high_u.array() += kBoxSlack_u;
+  return b;
+}
+
+bool in_box(const PitBox& b, const Eigen::Vector2d& q) {
+  return q.x() >= b.low_u.x() && q.x() <= b.high_u.x() && q.y() >= b.low_u.y() &&
+         q.y() <= b.high_u.y();
+}
+
+// the even-odd test, after the box (a pit without a derived box is tested)
+bool ball_in_pit(const RulesParams& p, std::size_t i, const Eigen::Vector2d& ball) {
+  if (i < p.pit_boxes.size() && !in_box(p.pit_boxes[i], ball)) return false;
+  return haptics::inside_polygon(p.pits[i].polygon_u, ball);
+}
+
 // falling in is a fault that undoes the trial's targets (L470-472); the
 // pit's walls close so that only the entrance lets the ball out
 void pit_rules(const RulesParams& p, RulesState& s, physics::Board& board, double t_s,
                RulesOutput& out) {
   const Eigen::Vector2d ball = board.ball().position_u;
   if (s.in_pit >= 0) {
-    if (haptics::inside_polygon(p.pits[static_cast<std::size_t>(s.in_pit)].polygon_u, ball)) return;
+    if (ball_in_pit(p, static_cast<std::size_t>(s.in_pit), ball)) return;
     Event e = event_at(EventType::kPitExit, t_s, s, ball);
     e.pit = s.in_pit;
     emit(out, e);
@@ -152,7 +179,7 @@ void pit_rules(const RulesParams& p, RulesState& s, physics::Board& board, doubl
     return;
   }
   for (std::size_t i = 0; i < p.pits.size(); ++i) {
-    if (!haptics::inside_polygon(p.pits[i].polygon_u, ball)) continue;
+    if (!ball_in_pit(p, i, ball)) continue;
     Event e = event_at(EventType::kFault, t_s, s, ball);
     e.pit = static_cast<int>(i);
     e.count = s.collected;  // targets undone
@@ -267,6 +294,8 @@ void derive_rules_constants(RulesParams& p) {
     throw std::invalid_argument("rules.count_s: must be > 0");
   if (p.countdown_counts < 1) throw std::invalid_argument("rules.countdown_counts: must be >= 1");
   p.count_ticks = std::max<std::int64_t>(1, std::llround(p.count_s / haptics::kServoPeriod_s));
+  p.pit_boxes.clear();
+  for (const Pit& pit : p.pits) p.pit_boxes.push_back(box_of(pit));
 }
 
 RulesParams make_rules_params(const Level& level, const ModelParams& model, int trials,

@@ -61,6 +61,13 @@ struct Event {
   Eigen::Vector2d tau_high_N{0.0, 0.0};
 };
 
+// the box that holds a pit (grown by a slack above rounding): a ball out of
+// it is out of the pit
+struct PitBox {
+  Eigen::Vector2d low_u{0.0, 0.0};
+  Eigen::Vector2d high_u{0.0, 0.0};
+};
+
 struct RulesParams {
   GameVersion version = GameVersion::kModified;
   std::vector<physics::Cylinder> targets;
@@ -86,6 +93,8 @@ struct RulesParams {
   double excellent_gain = 0.25;
   // derived at load
   std::int64_t count_ticks = 500;
+  // one per pit, so that a tick tests only the pits near the ball
+  std::vector<PitBox> pit_boxes;
 };
 
 struct RulesState {
@@ -121,7 +130,7 @@ struct RulesOutput {
 RulesParams make_rules_params(const Level& level, const ModelParams& model, int trials,
                               std::uint64_t seed, int first_order = 0);
 
-// the per-tick constants (count_ticks); call again after changing params;
+// the per-tick constants (count_ticks, pit_boxes); call again after changing params;
 // throws std::invalid_argument naming the field
 void derive_rules_constants(RulesParams& params);
 

@@ -47,6 +47,10 @@ constexpr double kArrived_u = 2.0;
 constexpr double kRouteLookahead_u = 16.0;
 // below this the intent has no direction worth pushing along (N)
 constexpr double kNoDirection_N = 1e-6;
+// a pit is skipped only when the ball is this much farther than the margin
+// beyond one of its edge lines, far above the rounding of the distances
+// (about 1e-13 u), so that skipping never changes the push (u)
+constexpr double kBoundSlack_u = 1e-6;
 
 Eigen::Vector2d saturate(const Eigen::Vector2d& f, double max_N) noexcept {
   const double n = f.norm();
@@ -159,6 +163,54 @@ double pit_distance_u(const ViewPit& pit, const Eigen::Vector2d& p,
   return in ? -best : best;
 }
 
+namespace {
+
+// the turn of the corners: +1 all left (counter-clockwise), -1 all right, 0
+// when the corners turn both ways or run on a line; a polygon of at most four
+// corners that turns one way is convex (five can make a star)
+static_assert(kViewMaxPitCorners <= 4);
+int turn_of(const ViewPit& pit) noexcept {
+  const int n = pit.corner_count;
+  int sign = 0;
+  for (int i = 0; i < n; ++i) {
+    const auto at = [&](int k) { return pit.corners_u[static_cast<std::size_t>(k % n)]; };
+    const Eigen::Vector2d a = at(i + 1) - at(i), b = at(i + 2) - at(i + 1);
+    const double turn = a.x() * b.y() - a.y() * b.x();
+    const int s = turn > 0.0 ? 1 : turn < 0.0 ? -1 : 0;
+    if (s == 0 || (sign != 0 && s != sign)) return 0;
+    sign = s;
+  }
+  return sign;
+}
+
+}  // namespace
+
+PitBound pit_bound(const ViewPit& pit) noexcept {
+  PitBound b;
+  const int n = pit.corner_count;
+  const int turn = n >= 3 ? turn_of(pit) : 0;
+  if (turn == 0) return b;
+  for (int i = 0; i < n; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const Eigen::Vector2d& a = pit.corners_u[k];
+    const Eigen::Vector2d edge = pit.corners_u[static_cast<std::size_t>((i + 1) % n)] - a;
+    // outward: to the right of a counter-clockwise edge, to the left of a clockwise one
+    b.normal[k] = Eigen::Vector2d(edge.y(), -edge.x()).normalized() * static_cast<double>(turn);
+    b.offset_u[k] = b.normal[k].dot(a);
+  }
+  b.lines = n;
+  return b;
+}
+
+bool beyond_pit(const PitBound& bound, const Eigen::Vector2d& p, double margin_u) noexcept {
+  const double room_u = std::max(margin_u, 0.0) + kBoundSlack_u;
+  for (int i = 0; i < bound.lines; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    if (bound.normal[k].dot(p) - bound.offset_u[k] > room_u) return true;
+  }
+  return false;
+}
+
 SimulatedPlayer::SimulatedPlayer(const PlayerParams& subject, double m_per_u, double dt_s,
                                  const Eigen::Vector2d& hip_start_u, const DeviceLimits& limits)
     : model_(make_player_model(subject, m_per_u, dt_s, limits)), limits_(limits) {
@@ -172,6 +224,7 @@ void SimulatedPlayer::observe(const GameView& view) noexcept {
   if (view.pit_count != pit_count_) {
     pit_count_ = std::clamp(view.pit_count, 0, kViewMaxPits);
     std::copy_n(view.pits.begin(), pit_count_, pits_.begin());
+    std::transform(pits_.begin(), pits_.begin() + pit_count_, pit_bounds_.begin(), pit_bound);
   }
   roles_exchange_ = view.roles_exchange;
   roles_explained_ = view.roles_explained;
@@ -300,6 +353,10 @@ Eigen::Vector2d SimulatedPlayer::avoidance_N(const Percept& s) noexcept {
   Eigen::Vector2d push{0.0, 0.0};
   for (int i = 0; i < pit_count_; ++i) {
     if (i == s.in_pit) continue;
+    // a pit beyond the margin both now and ahead cannot push: skipped
+    // without measuring its edges (the push is the same)
+    const PitBound& bound = pit_bounds_[static_cast<std::size_t>(i)];
+    if (beyond_pit(bound, s.ball_u, margin_u) && beyond_pit(bound, ahead, margin_u)) continue;
     const ViewPit& pit = pits_[static_cast<std::size_t>(i)];
     Eigen::Vector2d dir_now;
     Eigen::Vector2d dir_ahead;

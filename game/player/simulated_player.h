@@ -59,6 +59,23 @@ struct Percept {
   Eigen::Vector2d entrance_u{0.0, 0.0};
 };
 
+// the lines of a convex pit's edges, each with its outward unit normal: a
+// convex pit lies behind every line, so a point farther than a margin beyond
+// one line is farther than it from the pit
+struct PitBound {
+  // 0 for a pit that is not convex: it has no bound, it is always measured
+  int lines = 0;
+  std::array<Eigen::Vector2d, kViewMaxPitCorners> normal{};
+  // n . x of the edge's points
+  std::array<double, kViewMaxPitCorners> offset_u{};
+};
+
+PitBound pit_bound(const ViewPit& pit) noexcept;
+
+// whether p lies more than margin_u (and a slack far above rounding) beyond
+// one of the bound's lines, and so farther than margin_u from the pit
+bool beyond_pit(const PitBound& bound, const Eigen::Vector2d& p, double margin_u) noexcept;
+
 // derived once from the params (like b2StepContext)
 struct PlayerModel {
   PlayerParams params;
@@ -143,8 +160,10 @@ class SimulatedPlayer final : public Stylus, public Onlooker {
   PlayerModel model_;
   PlayerState state_;
   DeviceLimits limits_;
-  // the pits of the last view (static geometry, no delay)
+  // the pits of the last view (static geometry, no delay), each with its
+  // bound, derived as the pits are copied
   std::array<ViewPit, kViewMaxPits> pits_{};
+  std::array<PitBound, kViewMaxPits> pit_bounds_{};
   int pit_count_ = 0;
   // the route round the original game's cylinders to the current target
   PathPlanner planner_;

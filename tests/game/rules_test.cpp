@@ -183,6 +183,31 @@ TEST(TargetOrder, DifferentSeedsGiveDifferentSessions) {
   EXPECT_GT(differing, 3);
 }
 
+TEST(Rules, APitsBoxHoldsThePitSoABallOutOfTheBoxIsOutOfThePit) {
+  Level level = four_targets();
+  Pit pit;
+  pit.polygon_u = {
+      {16.617, -11.6673}, {33.5876, -28.6378}, {37.8302, -24.3952}, {20.8597, -7.4246}};
+  level.pits = {pit};
+  const RulesParams p = make_rules_params(level, model_of(level), 1, 1);
+  ASSERT_EQ(p.pit_boxes.size(), 1u);
+  const PitBox& box = p.pit_boxes[0];
+  EXPECT_NEAR(box.low_u.x(), 16.617, 1e-8);
+  EXPECT_NEAR(box.high_u.y(), -7.4246, 1e-8);
+  int inside = 0;
+  for (double x = 10.0; x <= 45.0; x += 0.1) {
+    for (double z = -35.0; z <= 0.0; z += 0.1) {
+      const Eigen::Vector2d q{x, z};
+      const bool in_box =
+          (q.array() >= box.low_u.array()).all() && (q.array() <= box.high_u.array()).all();
+      const bool in_pit = haptics::inside_polygon(pit.polygon_u, q);
+      if (in_pit) ++inside;
+      EXPECT_TRUE(in_box || !in_pit) << x << ", " << z;
+    }
+  }
+  EXPECT_GT(inside, 1000);
+}
+
 TEST(Polygon, InsideTest) {
   const std::vector<Eigen::Vector2d> square = {{0, 0}, {4, 0}, {4, 4}, {0, 4}};
   EXPECT_TRUE(haptics::inside_polygon(square, {2, 2}));

@@ -1,5 +1,6 @@
 #include "game/player/simulated_player.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -98,6 +99,54 @@ TEST(SimulatedPlayer, PitDistanceIsSignedAndPointsOut) {
   EXPECT_NEAR(dir.x(), -1.0, 1e-12);
   EXPECT_NEAR(pit_distance_u(pit, {15.0, 2.0}, dir), -1.0, 1e-12);
   EXPECT_NEAR(dir.y(), 1.0, 1e-12);
+}
+
+// the modified level's first pit, a thin diagonal one, corners counter-clockwise
+ViewPit diagonal_pit() {
+  ViewPit p;
+  p.corners_u = {Eigen::Vector2d{16.617, -11.6673}, Eigen::Vector2d{33.5876, -28.6378},
+                 Eigen::Vector2d{37.8302, -24.3952}, Eigen::Vector2d{20.8597, -7.4246}};
+  p.corner_count = 4;
+  return p;
+}
+
+TEST(SimulatedPlayer, APitIsBeyondTheMarginOnlyWhereItIsFartherThanTheMargin) {
+  ViewPit clockwise = diagonal_pit();
+  std::reverse(clockwise.corners_u.begin(), clockwise.corners_u.end());
+  int beyond = 0;
+  int near = 0;
+  for (const ViewPit& pit : {square_pit(), diagonal_pit(), clockwise}) {
+    const PitBound bound = pit_bound(pit);
+    ASSERT_EQ(bound.lines, 4);
+    for (const double margin : {-1.0, 0.0, 0.5, 2.0}) {
+      for (double x = 0.0; x <= 45.0; x += 0.25) {
+        for (double z = -35.0; z <= 10.0; z += 0.25) {
+          Eigen::Vector2d dir;
+          const double d = pit_distance_u(pit, {x, z}, dir);
+          if (beyond_pit(bound, {x, z}, margin)) {
+            ++beyond;
+            EXPECT_GT(d, margin) << x << ", " << z;
+          } else if (d > margin + 0.5) {
+            ++near;  // near a corner: measured, though farther than the margin
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(beyond, 10000);
+  EXPECT_GT(near, 0);
+  // straight out of an edge the bound is the distance itself
+  const PitBound square = pit_bound(square_pit());
+  EXPECT_TRUE(beyond_pit(square, {15.0, 5.01}, 2.0));
+  EXPECT_FALSE(beyond_pit(square, {15.0, 4.99}, 2.0));
+}
+
+TEST(SimulatedPlayer, APitThatIsNotConvexHasNoBoundAndIsAlwaysMeasured) {
+  ViewPit bowtie = square_pit();
+  std::swap(bowtie.corners_u[2], bowtie.corners_u[3]);
+  const PitBound bound = pit_bound(bowtie);
+  EXPECT_EQ(bound.lines, 0);
+  EXPECT_FALSE(beyond_pit(bound, {100.0, 100.0}, 0.0));
 }
 
 TEST(SimulatedPlayer, AimsAtTheViaPointOfTheStageAndTheEscapeInAPit) {

@@ -68,13 +68,11 @@ void BM_ServoStep(benchmark::State& st) {
 BENCHMARK(BM_ServoStep);
 
 // one benchmark per log format (docs/log-format.md): the writer is chosen by
-// the extension, as `--log PATH` chooses it. Each repetition runs a whole
-// number of .h5 chunks, so the chunk written every kH5ChunkRows ticks is
-// counted as often as it comes in a run (and the other formats the same
-// ticks); the .h5 writer keeps no chunk cache, so none is left for after
-// the loop
-constexpr benchmark::IterationCount kStepWithLogTicks = 4 * kH5ChunkRows;
-
+// the extension, as `--log PATH` chooses it. Ticks run in batches of one .h5
+// chunk, so every repetition runs a whole number of chunks and the chunk
+// compressed every kH5ChunkRows ticks is counted as often as it comes in a
+// run (the .h5 writer keeps no chunk cache: nothing is left for after the
+// loop); the other formats run the same batches
 void servo_step_with_log(benchmark::State& st, const char* name) {
   const ServoParams sp = bench_params();
   const ModelParams& p = sp.model;
@@ -82,23 +80,28 @@ void servo_step_with_log(benchmark::State& st, const char* name) {
   haptics::ScriptedStylus stylus(circling_hand(), p.hand, p.negotiation.dt_s, {0, 0});
   // never committed: the temporary file is removed when the log goes away
   const std::unique_ptr<LogWriter> log = open_log(temp_log(name), {});
-  for (auto _ : st) log->write(play_tick(sp, state, {&stylus, nullptr}).sample);
+  constexpr auto kBatch = static_cast<benchmark::IterationCount>(kH5ChunkRows);
+  while (st.KeepRunningBatch(kBatch)) {
+    for (benchmark::IterationCount i = 0; i < kBatch; ++i) {
+      log->write(play_tick(sp, state, {&stylus, nullptr}).sample);
+    }
+  }
 }
 
 void BM_ServoStepWithLog(benchmark::State& st) {
   servo_step_with_log(st, "hb_bench_step.csv");
 }
-BENCHMARK(BM_ServoStepWithLog)->Iterations(kStepWithLogTicks);
+BENCHMARK(BM_ServoStepWithLog);
 
 void BM_ServoStepWithLogZst(benchmark::State& st) {
   servo_step_with_log(st, "hb_bench_step.csv.zst");
 }
-BENCHMARK(BM_ServoStepWithLogZst)->Iterations(kStepWithLogTicks);
+BENCHMARK(BM_ServoStepWithLogZst);
 
 void BM_ServoStepWithLogH5(benchmark::State& st) {
   servo_step_with_log(st, "hb_bench_step.h5");
 }
-BENCHMARK(BM_ServoStepWithLogH5)->Iterations(kStepWithLogTicks);
+BENCHMARK(BM_ServoStepWithLogH5);
 
 // a whole minute of simulated play with its log committed; the counter
 // "log_bytes" is the file's size: the bytes per minute of each format

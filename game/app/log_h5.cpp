@@ -72,9 +72,11 @@ H5RunEnd read_h5_run_end(hid_t file) {
 
 namespace {
 
-// deflate is the compressor every HDF5 build (and MATLAB, h5py) has; the
-// level is the size/time trade measured in docs/performance.md
-constexpr unsigned kDeflateLevel = 4;
+// deflate is the compressor every HDF5 build (and MATLAB, h5py) has. Level
+// 3, the last of zlib's fast levels: 4 and up (lazy matching) cost about
+// 1.3 us more a tick in bench_servo for 1 % less, which the tick's 5 us
+// could not afford (docs/performance.md)
+constexpr unsigned kDeflateLevel = 3;
 
 // the value of column `c` the file holds: NaN where the CSV field is empty
 double stored_value(const LogColumn& c, const Sample& s) noexcept {

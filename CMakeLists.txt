@@ -81,6 +81,8 @@ file(RELATIVE_PATH HB_ASSETS_FROM_BINDIR ${CMAKE_INSTALL_FULL_BINDIR}
      ${CMAKE_INSTALL_FULL_DATADIR}/hapticboard/assets)
 target_compile_definitions(hb_game PRIVATE HB_ASSETS_FROM_BINDIR="${HB_ASSETS_FROM_BINDIR}")
 install(TARGETS hapticboard RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# the .delta.h5 logs' HDF5 filter plugin, for HDF5_PLUGIN_PATH (docs/log-format.md)
+install(TARGETS hb_h5_delta_plugin LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/hdf5/plugin)
 install(DIRECTORY assets/ DESTINATION ${CMAKE_INSTALL_DATADIR}/hapticboard/assets)
 # the report's R code beside the assets (game/app/report_command.h finds it there)
 install(DIRECTORY scripts/analysis/ DESTINATION ${CMAKE_INSTALL_DATADIR}/hapticboard/scripts/analysis)

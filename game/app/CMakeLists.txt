@@ -13,6 +13,7 @@ add_library(hb_app
   experiment_merge.cpp
   experiment_rows.cpp
   experiment_study.cpp
+  h5_delta_filter.cpp
   interrupt.cpp
   log_csv.cpp
   log_format.cpp
@@ -48,6 +49,17 @@ pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
 target_link_libraries(hb_app PUBLIC hb_game
   PRIVATE CLI11::CLI11 PkgConfig::ZSTD PkgConfig::HDF5 hb_warnings)
+
+# the .delta.h5 logs' filter as an HDF5 plugin, for h5py and MATLAB
+# (docs/log-format.md): a module libhdf5 loads from HDF5_PLUGIN_PATH. It
+# calls no HDF5 function, so it links no libhdf5: the reader's own serves it
+add_library(hb_h5_delta_plugin MODULE h5_delta_filter.cpp h5_delta_plugin.cpp)
+target_include_directories(hb_h5_delta_plugin PRIVATE ${PROJECT_BINARY_DIR}/rooms/hb_app
+                                                      ${HDF5_INCLUDE_DIRS})
+target_link_libraries(hb_h5_delta_plugin PRIVATE hb_warnings)
+set_target_properties(hb_h5_delta_plugin PROPERTIES
+  OUTPUT_NAME hapticboard_h5delta
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/hdf5-plugin)
 
 add_executable(hapticboard main.cpp)
 target_link_libraries(hapticboard PRIVATE hb_app hb_warnings)

@@ -108,9 +108,10 @@ Study parse_study(const ExperimentOptions& o) {
   parse_stylus(o, s);
   s.log_trials = parse_trial_selection(o.log_trials, "--log-trials");
   s.video_trials = parse_trial_selection(o.video_trials, "--video-trials");
-  if (o.log_format != "csv" && o.log_format != "csv.zst" && o.log_format != "h5") {
+  if (o.log_format != "csv" && o.log_format != "csv.zst" && o.log_format != "h5" &&
+      o.log_format != "delta.h5") {
     throw InputError("", 0, "--log-format",
-                     "expected csv, csv.zst or h5, got " + quote(o.log_format));
+                     "expected csv, csv.zst, h5 or delta.h5, got " + quote(o.log_format));
   }
   s.log_extension = "." + o.log_format;
   return s;
@@ -377,7 +378,9 @@ void add_file_options(CLI::App& app, ExperimentOptions& o) {
   app.add_option("--video-trials", o.video_trials,
                  "the trials whose block gets an H.264 video, as --log-trials (default none)")
       ->type_name("LIST");
-  app.add_option("--log-format", o.log_format, "the logs' format: h5 (default), csv.zst or csv")
+  app.add_option("--log-format", o.log_format,
+                 "the logs' format: h5 (default), delta.h5 (smaller; other readers need its "
+                 "plugin), csv.zst or csv")
       ->type_name("EXT");
 }
 

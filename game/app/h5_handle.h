@@ -62,5 +62,8 @@ bool write_h5_string_attribute(hid_t object, const char* name, const std::string
 bool write_h5_number_attribute(hid_t object, const char* name, hid_t type, const void* value);
 // the run's end from the file's attributes (log_h5.cpp)
 H5RunEnd read_h5_run_end(hid_t file);
+// the delta filter of .delta.h5 logs (h5_delta_filter.h) registered with
+// this process's libhdf5, once; false when libhdf5 refused it (log_h5.cpp)
+bool register_h5_delta_filter() noexcept;
 
 }  // namespace hb::game::app

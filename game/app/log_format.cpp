@@ -23,6 +23,7 @@ LogFormat log_format_of(const std::string& path) {
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (ends_with(name, ".csv.zst")) return LogFormat::kCsvZst;
   if (ends_with(name, ".csv")) return LogFormat::kCsv;
+  if (ends_with(name, ".delta.h5")) return LogFormat::kH5Delta;
   if (ends_with(name, ".h5")) return LogFormat::kH5;
   return LogFormat::kUnknown;
 }
@@ -31,7 +32,7 @@ LogFormat checked_log_format(const std::string& path, const char* option) {
   const LogFormat f = log_format_of(path);
   if (f != LogFormat::kUnknown) return f;
   throw InputError(path, 0, option,
-                   "a log is written as .csv, .csv.zst or .h5, not " +
+                   "a log is written as .csv, .csv.zst, .h5 or .delta.h5, not " +
                        quote(std::filesystem::path(path).extension().string()));
 }
 

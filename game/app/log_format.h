@@ -1,13 +1,14 @@
 #pragma once
-// The three formats of the 1 kHz log, told by the path's extension:
-// .csv (text), .csv.zst (the same text, zstd-compressed) and .h5 (HDF5, a
-// dataset per column). docs/log-format.md.
+// The formats of the 1 kHz log, told by the path's extension: .csv (text),
+// .csv.zst (the same text, zstd-compressed), .h5 (HDF5, a dataset per
+// column) and .delta.h5 (the same with hapticboard's delta filter, smaller;
+// other readers need its plugin). docs/log-format.md.
 
 #include <string>
 
 namespace hb::game::app {
 
-enum class LogFormat { kCsv, kCsvZst, kH5, kUnknown };
+enum class LogFormat { kCsv, kCsvZst, kH5, kH5Delta, kUnknown };
 
 // by the path's extension, case-insensitive; kUnknown for any other
 LogFormat log_format_of(const std::string& path);

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "game/app/h5_delta_filter.h"
 #include "game/app/h5_handle.h"
 #include "game/app/log_csv.h"
 #include "game/input_error.h"
@@ -70,6 +71,11 @@ H5RunEnd read_h5_run_end(hid_t file) {
           read_double_attribute(file, kRunEndedAtAttribute)};
 }
 
+bool register_h5_delta_filter() noexcept {
+  static const bool registered = H5Zregister(h5_delta_filter_class()) >= 0;
+  return registered;
+}
+
 namespace {
 
 // deflate is the compressor every HDF5 build (and MATLAB, h5py) has. Level
@@ -77,6 +83,15 @@ namespace {
 // 1.3 us more a tick in bench_servo for 1 % less, which the tick's 5 us
 // could not afford (docs/performance.md)
 constexpr unsigned kDeflateLevel = 3;
+// after the delta filter, level 4: the residuals leave zlib's lazy matching
+// little to try, so it costs about 0.1 us a tick more than 3 (not 1.3 as on
+// the .h5's raw doubles) for 2.6 % less; 6 is over the tick's 5 us
+// (docs/performance.md)
+constexpr unsigned kDeltaDeflateLevel = 4;
+// a word predicted by the two before it (2 w[i-1] - w[i-2]), subtracted:
+// 4.29 MB a minute of play against 4.85 for the word before subtracted and
+// 5.64 XORed, at the same deflate level (docs/performance.md)
+constexpr H5DeltaPredictor kDeltaPredictor = H5DeltaPredictor::kLinear;
 
 // the value of column `c` the file holds: NaN where the CSV field is empty
 double stored_value(const LogColumn& c, const Sample& s) noexcept {
@@ -96,13 +111,26 @@ H5Handle column_access() {
   return access;
 }
 
-H5Handle create_column(hid_t file, const LogColumn& c, std::size_t chunk_rows) {
+// the pipeline's filters, in their order: the delta first (its words are
+// the doubles as they are), then the shuffle, then deflate
+bool set_filters(hid_t props, H5Pipeline pipeline) {
+  if (pipeline == H5Pipeline::kShuffleDeflate) {
+    return H5Pset_shuffle(props) >= 0 && H5Pset_deflate(props, kDeflateLevel) >= 0;
+  }
+  const unsigned cd[] = {kH5DeltaVersion, static_cast<unsigned>(kDeltaPredictor)};
+  return register_h5_delta_filter() &&
+         H5Pset_filter(props, kH5DeltaFilterId, H5Z_FLAG_MANDATORY, 2, cd) >= 0 &&
+         H5Pset_shuffle(props) >= 0 && H5Pset_deflate(props, kDeltaDeflateLevel) >= 0;
+}
+
+H5Handle create_column(hid_t file, const LogColumn& c, std::size_t chunk_rows,
+                       H5Pipeline pipeline) {
   const hsize_t zero = 0, unlimited = H5S_UNLIMITED, chunk = chunk_rows;
   const H5Handle space(H5Screate_simple(1, &zero, &unlimited), H5Sclose);
   const H5Handle props(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
   const H5Handle access = column_access();
   if (!access.valid() || H5Pset_chunk(props.get(), 1, &chunk) < 0 ||
-      H5Pset_shuffle(props.get()) < 0 || H5Pset_deflate(props.get(), kDeflateLevel) < 0) {
+      !set_filters(props.get(), pipeline)) {
     return {};
   }
   H5Handle set(
@@ -163,7 +191,8 @@ struct StoredColumn {
 
 class H5Log final : public LogWriter {
  public:
-  H5Log(std::string path, const nlohmann::json& run_record, std::size_t chunk_rows);
+  H5Log(std::string path, const nlohmann::json& run_record, H5Pipeline pipeline,
+        std::size_t chunk_rows);
   ~H5Log() override;
   H5Log(const H5Log&) = delete;
   H5Log& operator=(const H5Log&) = delete;
@@ -189,6 +218,7 @@ class H5Log final : public LogWriter {
   std::string path_;
   std::string temp_path_;
   std::size_t chunk_rows_;
+  H5Pipeline pipeline_;
   H5Handle file_;
   std::vector<StoredColumn> columns_;
   // column by column, chunk_rows_ values each
@@ -201,14 +231,19 @@ class H5Log final : public LogWriter {
   bool failed_ = false;
 };
 
-H5Log::H5Log(std::string path, const nlohmann::json& run_record, std::size_t chunk_rows)
+H5Log::H5Log(std::string path, const nlohmann::json& run_record, H5Pipeline pipeline,
+             std::size_t chunk_rows)
     : path_(std::move(path)),
       temp_path_(path_ + ".part" + std::to_string(getpid())),
       chunk_rows_(chunk_rows),
+      pipeline_(pipeline),
       chunk_(log_columns().size() * chunk_rows),
       // deflate's worst case grows a chunk by a few bytes per 16 KiB block
       raw_chunk_(chunk_rows * sizeof(double) * 9 / 8 + 4096) {
   silence_h5_errors();
+  if (pipeline_ == H5Pipeline::kDeltaShuffleDeflate && !register_h5_delta_filter()) {
+    throw std::runtime_error(path_ + ": libhdf5 refused the delta filter");
+  }
   file_ =
       H5Handle(H5Fcreate(temp_path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
   if (!file_.valid()) throw InputError(path_, 0, "", "cannot create the HDF5 file");
@@ -266,7 +301,7 @@ void H5Log::plan_columns() noexcept {
     StoredColumn& c = columns_[i];
     c.same_as = first_equal_earlier(i);
     if (c.same_as != StoredColumn::kOwn) continue;
-    c.set = create_column(file_.get(), *c.column, chunk_rows_);
+    c.set = create_column(file_.get(), *c.column, chunk_rows_, pipeline_);
     if (!c.set.valid()) failed_ = true;
   }
 }
@@ -277,7 +312,7 @@ void H5Log::promote(std::size_t i) noexcept {
   StoredColumn& c = columns_[i];
   const hid_t from = columns_[c.same_as].set.get();
   c.parted_from = std::exchange(c.same_as, StoredColumn::kOwn);
-  c.set = create_column(file_.get(), *c.column, chunk_rows_);
+  c.set = create_column(file_.get(), *c.column, chunk_rows_, pipeline_);
   const hid_t to = c.set.get();
   if (!c.set.valid() || H5Dset_extent(to, &rows_written_) < 0) {
     failed_ = true;
@@ -372,8 +407,8 @@ void H5Log::commit() {
 }  // namespace
 
 std::unique_ptr<LogWriter> open_h5_log(const std::string& path, const nlohmann::json& run_record,
-                                       std::size_t chunk_rows) {
-  return std::make_unique<H5Log>(path, run_record, chunk_rows);
+                                       H5Pipeline pipeline, std::size_t chunk_rows) {
+  return std::make_unique<H5Log>(path, run_record, pipeline, chunk_rows);
 }
 
 namespace {
@@ -383,14 +418,27 @@ struct DatasetAt {
   bool float64;
 };
 
-DatasetAt dataset_at(hid_t file, const char* name, const std::string& path) {
+DatasetAt dataset_at(hid_t set, const char* name, const std::string& path) {
   H5O_info_t info{};
-  const H5Handle set(H5Dopen2(file, name, H5P_DEFAULT), H5Dclose);
-  const H5Handle type(set.valid() ? H5Dget_type(set.get()) : H5I_INVALID_HID, H5Tclose);
-  if (!type.valid() || H5Oget_info2(set.get(), &info, H5O_INFO_BASIC) < 0) {
+  const H5Handle type(set >= 0 ? H5Dget_type(set) : H5I_INVALID_HID, H5Tclose);
+  if (!type.valid() || H5Oget_info2(set, &info, H5O_INFO_BASIC) < 0) {
     throw InputError(path, 0, name, "not a dataset");
   }
   return {info.addr, H5Tequal(type.get(), H5T_IEEE_F64LE) > 0};
+}
+
+// the dataset's pipeline into `layout`: its filters' ids in order, deflate's level
+void read_filters(hid_t set, H5ColumnLayout& layout) {
+  const H5Handle props(H5Dget_create_plist(set), H5Pclose);
+  const int n = props.valid() ? H5Pget_nfilters(props.get()) : 0;
+  for (int i = 0; i < n; ++i) {
+    unsigned flags = 0, cd[8] = {};
+    std::size_t cd_count = 8;
+    const H5Z_filter_t id = H5Pget_filter2(props.get(), static_cast<unsigned>(i), &flags, &cd_count,
+                                           cd, 0, nullptr, nullptr);
+    layout.filters.push_back(id);
+    if (id == H5Z_FILTER_DEFLATE && cd_count > 0) layout.deflate_level = cd[0];
+  }
 }
 
 }  // namespace
@@ -404,8 +452,10 @@ std::vector<H5ColumnLayout> read_h5_layout(const std::string& path) {
   std::vector<std::pair<haddr_t, const char*>> own;
   for (const LogColumn& c : log_columns()) {
     if (H5Lexists(file.get(), c.name, H5P_DEFAULT) <= 0) continue;
-    const DatasetAt d = dataset_at(file.get(), c.name, path);
-    H5ColumnLayout layout{c.name, "", d.float64};
+    const H5Handle set(H5Dopen2(file.get(), c.name, H5P_DEFAULT), H5Dclose);
+    const DatasetAt d = dataset_at(set.get(), c.name, path);
+    H5ColumnLayout layout{c.name, "", d.float64, {}, 0};
+    read_filters(set.get(), layout);
     for (const auto& [address, name] : own) {
       if (address == d.address) layout.same_as = name;
     }

@@ -125,6 +125,8 @@ void check_readable(const std::string& path) {
 std::string read_h5_text(const std::string& path) {
   check_readable(path);
   silence_h5_errors();
+  // a .delta.h5, or any .h5 whose datasets went through the delta filter
+  register_h5_delta_filter();
   if (H5Fis_hdf5(path.c_str()) <= 0) throw InputError(path, 0, "", "not an HDF5 file");
   const H5Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
   if (!file.valid()) throw InputError(path, 0, "", "cannot open the HDF5 file (corrupt?)");
@@ -141,6 +143,7 @@ std::string read_log_text(const std::string& path) {
     case LogFormat::kCsvZst:
       return read_zstd_text(path);
     case LogFormat::kH5:
+    case LogFormat::kH5Delta:
       return read_h5_text(path);
     case LogFormat::kCsv:
     case LogFormat::kUnknown:

@@ -1,7 +1,8 @@
 #pragma once
-// The rows of a log in any of its formats (.csv, .csv.zst, .h5), as the CSV
-// text the run would have written with --log PATH.csv: the readers of logs
-// (log_reader.h) parse that one text, so every format reads the same.
+// The rows of a log in any of its formats (.csv, .csv.zst, .h5, .delta.h5),
+// as the CSV text the run would have written with --log PATH.csv: the
+// readers of logs (log_reader.h) parse that one text, so every format reads
+// the same.
 
 #include <string>
 

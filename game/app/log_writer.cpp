@@ -13,6 +13,8 @@ std::unique_ptr<LogWriter> open_log(const std::string& path, const nlohmann::jso
       return std::make_unique<ZstdCsvLog>(path);
     case LogFormat::kH5:
       return open_h5_log(path, run_record);
+    case LogFormat::kH5Delta:
+      return open_h5_log(path, run_record, H5Pipeline::kDeltaShuffleDeflate);
     case LogFormat::kCsv:
     case LogFormat::kUnknown:
       break;

@@ -1,7 +1,7 @@
 #pragma once
 // The 1 kHz log's writer, whatever its format: CSV (log_csv.h), the same CSV
-// zstd-compressed (log_zst.h) or HDF5 (log_h5.h), chosen by the path's
-// extension. The runners see only this interface.
+// zstd-compressed (log_zst.h) or HDF5 (log_h5.h: .h5, .delta.h5), chosen by
+// the path's extension. The runners see only this interface.
 
 #include <memory>
 #include <string>
@@ -25,9 +25,10 @@ class LogWriter {
   virtual void commit() = 0;
 };
 
-// the writer for `path` by its extension (.csv, .csv.zst, .h5; others throw
-// InputError naming the path and --log); `run_record` is the run's first
-// event (run_command.cpp), kept as the file's attributes by the .h5 writer
+// the writer for `path` by its extension (.csv, .csv.zst, .h5, .delta.h5;
+// others throw InputError naming the path and --log); `run_record` is the
+// run's first event (run_command.cpp), kept as the file's attributes by the
+// .h5 writer
 std::unique_ptr<LogWriter> open_log(const std::string& path, const nlohmann::json& run_record);
 
 }  // namespace hb::game::app

@@ -55,8 +55,10 @@ CLI::App* add_report_command(CLI::App& app, ReportOptions& o) {
   report->add_option("--out", o.out, "the report's folder (default: report/ beside the input)");
   report->add_option("--responses", o.responses,
                      "questionnaire responses (default: responses.csv in the study's folder)");
-  report->add_option("--log", o.log,
-                     "a run's --log (.csv, .csv.zst or .h5) for the force and role state figure");
+  report->add_option(
+      "--log", o.log,
+      "a run's --log (.csv, .csv.zst, .h5 or .delta.h5) for the force and role state "
+      "figure");
   return report;
 }
 
@@ -89,14 +91,14 @@ int run_and_wait(const std::vector<std::string>& argv, const std::string& what_t
 
 namespace {
 
-// a compressed log (.csv.zst, .h5) given to the report, as the CSV the R
-// code reads: decoded by the program's own reader into a temporary folder,
-// removed when the report is done
+// a compressed log (.csv.zst, .h5, .delta.h5) given to the report, as the
+// CSV the R code reads: decoded by the program's own reader into a temporary
+// folder, removed when the report is done
 class DecodedLog {
  public:
   explicit DecodedLog(const std::string& log) {
     const LogFormat format = log.empty() ? LogFormat::kCsv : log_format_of(log);
-    if (format != LogFormat::kCsvZst && format != LogFormat::kH5) return;
+    if (format == LogFormat::kCsv || format == LogFormat::kUnknown) return;
     const std::string text = read_log_text(log);
     std::string pattern = (fs::temp_directory_path() / "hapticboard-report-XXXXXX").string();
     if (mkdtemp(pattern.data()) == nullptr)

@@ -274,7 +274,8 @@ void add_run_options(CLI::App& run, RunOptions& o) {
                  "JSON file overriding model parameters (docs/config.md; default none)")
       ->type_name("PATH");
   run.add_option("--log", o.log,
-                 "write the 1 kHz log to this file: .csv, .csv.zst (zstd) or .h5 (HDF5; "
+                 "write the 1 kHz log to this file: .csv, .csv.zst (zstd), .h5 (HDF5) or "
+                 ".delta.h5 (HDF5, smaller; other readers need its plugin; "
                  "docs/log-format.md; default none)")
       ->type_name("PATH");
   run.add_option("--events", o.events, "write the events to this JSON Lines file (default none)")

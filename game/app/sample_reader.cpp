@@ -139,7 +139,7 @@ bool sample_reader_knows(std::string_view column) noexcept {
 
 void read_samples(const std::string& path,
                   const std::function<void(const Sample&, int line)>& each) {
-  // .csv, .csv.zst or .h5, as the CSV text (docs/log-format.md)
+  // .csv, .csv.zst, .h5 or .delta.h5, as the CSV text (docs/log-format.md)
   const std::string text = read_log_text(path);
   const auto lines = split(text, '\n');
   if (trim(lines.front()).empty()) throw InputError(path, 1, "header", "empty log");

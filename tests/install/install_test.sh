@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # install_test.sh CMAKE BUILD_DIR: installs BUILD_DIR into a temporary prefix
 # and checks that the installed program finds its installed assets from any
-# working folder, and that a program without them says so (exit 2).
+# working folder, and that a program without them says so (exit 2); and that
+# the .delta.h5 logs' HDF5 plugin is installed where h5py can be pointed to it.
 set -u
 cmake_bin=$1
 build=$2
@@ -62,5 +63,20 @@ HAPTICBOARD_ASSETS=$assets "$tmp/bare/bin/hapticboard" run --stylus simulated --
   --log env.csv >env.out 2>&1 || fail "with HAPTICBOARD_ASSETS: exit $?: $(cat env.out)"
 lines=$(wc -l <env.csv)
 [[ $lines -eq 501 ]] || fail "env.csv has $lines lines, expected 501"
+
+# 5. the .delta.h5 logs' HDF5 filter plugin under <prefix>/lib*/hdf5/plugin, and h5py reads
+# the installed program's .delta.h5 with it on HDF5_PLUGIN_PATH (docs/log-format.md)
+plugin=$(ls "$prefix"/lib*/hdf5/plugin/libhapticboard_h5delta.so 2>/dev/null | head -n1)
+[[ -n $plugin ]] || fail "no libhapticboard_h5delta.so under $prefix/lib*/hdf5/plugin"
+"$prefix/bin/hapticboard" run --stylus simulated --duration 0.5 --log d.delta.h5 >delta.out 2>&1 ||
+  fail "installed run with --log d.delta.h5 exited $?: $(cat delta.out)"
+if /usr/bin/python3 -c 'import h5py' 2>/dev/null; then
+  HDF5_PLUGIN_PATH=$(dirname "$plugin") /usr/bin/python3 -c "
+import h5py
+with h5py.File('d.delta.h5', 'r') as f:
+    t = f['t'][:]
+    assert len(t) == 500 and t[-1] == 0.499, (len(t), t[-1])
+" >h5py.out 2>&1 || fail "h5py cannot read d.delta.h5 with the installed plugin: $(cat h5py.out)"
+fi
 
 echo "install test passed"

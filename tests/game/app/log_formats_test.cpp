@@ -1,10 +1,12 @@
 // The log's writers and their one reader source (game/app/log_writer.h,
-// log_source.h): the same samples written as .csv, .csv.zst and .h5 read
-// back as the same CSV text, so every reader gives the same results; the
-// .h5 stores a column equal to an earlier one once (log_h5.h).
+// log_source.h): the same samples written as .csv, .csv.zst, .h5 and
+// .delta.h5 read back as the same CSV text, so every reader gives the same
+// results; the .h5 and .delta.h5 store a column equal to an earlier one once
+// (log_h5.h), each with its own pipeline of filters.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -79,14 +81,16 @@ void write_log(const fs::path& path, const char* end_reason) {
   log->commit();
 }
 
-TEST(LogFormats, TheThreeFormatsReadAsTheSameCsvText) {
+constexpr const char* kFormats[] = {"a.csv", "a.csv.zst", "a.h5", "a.delta.h5"};
+
+TEST(LogFormats, EveryFormatReadsAsTheSameCsvText) {
   const fs::path dir = fresh_dir("same_text");
   for (const char* reason : {static_cast<const char*>(nullptr), "interrupted"}) {
-    for (const char* name : {"a.csv", "a.csv.zst", "a.h5"}) write_log(dir / name, reason);
+    for (const char* name : kFormats) write_log(dir / name, reason);
     const std::string csv = bytes_of(dir / "a.csv");
     ASSERT_GT(csv.size(), 1000000u);
     EXPECT_EQ(read_log_text((dir / "a.csv").string()), csv);
-    for (const char* name : {"a.csv.zst", "a.h5"}) {
+    for (const char* name : {"a.csv.zst", "a.h5", "a.delta.h5"}) {
       const std::string text = read_log_text((dir / name).string());
       EXPECT_TRUE(text == csv) << name << " " << first_difference(text, csv);
     }
@@ -95,12 +99,12 @@ TEST(LogFormats, TheThreeFormatsReadAsTheSameCsvText) {
   fs::remove_all(dir);
 }
 
-TEST(LogFormats, TheThreeFormatsGiveTheSameFrameStates) {
+TEST(LogFormats, EveryFormatGivesTheSameFrameStates) {
   const fs::path dir = fresh_dir("same_frames");
-  for (const char* name : {"a.csv", "a.csv.zst", "a.h5"}) write_log(dir / name, "max_time");
+  for (const char* name : kFormats) write_log(dir / name, "max_time");
   const auto csv = read_frame_states((dir / "a.csv").string());
   ASSERT_EQ(csv.size(), static_cast<std::size_t>(kRows));
-  for (const char* name : {"a.csv.zst", "a.h5"}) {
+  for (const char* name : {"a.csv.zst", "a.h5", "a.delta.h5"}) {
     const auto other = read_frame_states((dir / name).string());
     ASSERT_EQ(other.size(), csv.size()) << name;
     for (std::size_t k = 0; k < csv.size(); ++k) {
@@ -148,10 +152,18 @@ std::map<std::string, H5ColumnLayout> layout_by_name(const fs::path& h5) {
   return out;
 }
 
-TEST(LogFormats, TheH5StoresAColumnEqualToAnEarlierOneOnceAsAHardLink) {
+// the .h5 (shuffle, deflate) and the .delta.h5 (delta first)
+class H5Pipelines : public ::testing::TestWithParam<H5Pipeline> {};
+
+INSTANTIATE_TEST_SUITE_P(LogFormats, H5Pipelines,
+                         ::testing::Values(H5Pipeline::kShuffleDeflate,
+                                           H5Pipeline::kDeltaShuffleDeflate));
+
+TEST_P(H5Pipelines, AColumnEqualToAnEarlierOneIsStoredOnceAsAHardLink) {
   const fs::path dir = fresh_dir("links");
   const std::unique_ptr<LogWriter> csv = open_log((dir / "a.csv").string(), {});
-  const std::unique_ptr<LogWriter> h5 = open_h5_log((dir / "a.h5").string(), {}, kSmallChunk);
+  const std::unique_ptr<LogWriter> h5 =
+      open_h5_log((dir / "a.h5").string(), {}, GetParam(), kSmallChunk);
   for (int k = 0; k < kLinkRows; ++k) {
     csv->write(linked_sample_at(k));
     h5->write(linked_sample_at(k));
@@ -171,7 +183,15 @@ TEST(LogFormats, TheH5StoresAColumnEqualToAnEarlierOneOnceAsAHardLink) {
   }
   // equal values in another unit: the "unit" attribute would be wrong
   EXPECT_EQ(layout.at("tau_u_x").same_as, "");
-  for (const auto& [name, c] : layout) EXPECT_TRUE(c.float64) << name;
+  // every dataset's filters in the pipeline's order (HDF5's ids: 305 the
+  // delta, 2 the shuffle, 1 deflate), deflate at level 3 (.h5) or 4
+  const bool plain = GetParam() == H5Pipeline::kShuffleDeflate;
+  const std::vector<int> filters = plain ? std::vector<int>{2, 1} : std::vector<int>{305, 2, 1};
+  for (const auto& [name, c] : layout) {
+    EXPECT_TRUE(c.float64) << name;
+    EXPECT_EQ(c.filters, filters) << name;
+    EXPECT_EQ(c.deflate_level, plain ? 3u : 4u) << name;
+  }
   // and every column reads back as the CSV holds it
   const std::string text = bytes_of(dir / "a.csv");
   const std::string from_h5 = read_log_text((dir / "a.h5").string());
@@ -179,9 +199,9 @@ TEST(LogFormats, TheH5StoresAColumnEqualToAnEarlierOneOnceAsAHardLink) {
   fs::remove_all(dir);
 }
 
-TEST(LogFormats, AnH5OfNoRowsHasEveryColumnAsItsOwnEmptyDataset) {
+TEST_P(H5Pipelines, NoRowsGiveEveryColumnItsOwnEmptyDataset) {
   const fs::path dir = fresh_dir("no_rows");
-  open_h5_log((dir / "a.h5").string(), {}, kSmallChunk)->commit();
+  open_h5_log((dir / "a.h5").string(), {}, GetParam(), kSmallChunk)->commit();
   for (const H5ColumnLayout& c : read_h5_layout((dir / "a.h5").string())) {
     EXPECT_EQ(c.same_as, "") << c.name;
   }
@@ -189,9 +209,37 @@ TEST(LogFormats, AnH5OfNoRowsHasEveryColumnAsItsOwnEmptyDataset) {
   fs::remove_all(dir);
 }
 
+TEST_P(H5Pipelines, OneRowReadsAsTheCsvHoldsIt) {
+  const fs::path dir = fresh_dir("one_row");
+  const std::unique_ptr<LogWriter> csv = open_log((dir / "a.csv").string(), {});
+  const std::unique_ptr<LogWriter> h5 =
+      open_h5_log((dir / "a.h5").string(), {}, GetParam(), kSmallChunk);
+  csv->write(sample_at(3));
+  h5->write(sample_at(3));
+  csv->commit();
+  h5->commit();
+  const std::string text = bytes_of(dir / "a.csv");
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 2);
+  EXPECT_EQ(read_log_text((dir / "a.h5").string()), text);
+  fs::remove_all(dir);
+}
+
+TEST(LogFormats, TheDeltaH5IsChosenByItsExtension) {
+  const fs::path dir = fresh_dir("delta_extension");
+  const std::pair<const char*, bool> files[] = {
+      {"a.h5", false}, {"a.delta.h5", true}, {"b.DELTA.H5", true}, {"c.delta.h5.h5", false}};
+  for (const auto& [name, delta] : files) {
+    write_log(dir / name, nullptr);
+    for (const H5ColumnLayout& c : read_h5_layout((dir / name).string())) {
+      EXPECT_EQ(!c.filters.empty() && c.filters.front() == 305, delta) << name << " " << c.name;
+    }
+  }
+  fs::remove_all(dir);
+}
+
 TEST(LogFormats, AnUncommittedLogLeavesNothing) {
   const fs::path dir = fresh_dir("uncommitted");
-  for (const char* name : {"a.csv", "a.csv.zst", "a.h5"}) {
+  for (const char* name : kFormats) {
     const std::unique_ptr<LogWriter> log = open_log((dir / name).string(), {});
     for (int k = 0; k < 10000; ++k) log->write(sample_at(k));
   }
@@ -200,7 +248,8 @@ TEST(LogFormats, AnUncommittedLogLeavesNothing) {
 }
 
 TEST(LogFormats, AnotherExtensionIsRefusedNamingThePath) {
-  for (const char* path : {"/tmp/x.txt", "/tmp/x.zst", "/tmp/x.hdf5", "/tmp/x.csv.gz"}) {
+  for (const char* path :
+       {"/tmp/x.txt", "/tmp/x.zst", "/tmp/x.hdf5", "/tmp/x.csv.gz", "/tmp/x.delta.hdf5"}) {
     try {
       (void)open_log(path, {});
       ADD_FAILURE() << path;

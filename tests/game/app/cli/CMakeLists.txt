@@ -2,9 +2,12 @@ hb_add_test(cli_test SOURCES cli_test.cpp determinism_test.cpp render_cli_test.c
   failed_runs_test.cpp replay_test.cpp cli_harness.cpp
   LIBS hb_app)
 add_dependencies(cli_test hapticboard)
-# the log's three formats, run, replayed and rendered
+# the log's formats, run, replayed, rendered and measured
 hb_add_test(log_formats_cli_test SOURCES log_formats_cli_test.cpp cli_harness.cpp LIBS hb_app)
-add_dependencies(log_formats_cli_test hapticboard)
+add_dependencies(log_formats_cli_test hapticboard hb_h5_delta_plugin)
+# h5py reads the .delta.h5 with the build's plugin on HDF5_PLUGIN_PATH
+target_compile_definitions(log_formats_cli_test PRIVATE
+  HB_H5_PLUGIN_DIR="$<TARGET_FILE_DIR:hb_h5_delta_plugin>")
 # real time: run alone, so that other tests do not load the second core under it
 hb_add_test(realtime_cli_test SOURCES realtime_cli_test.cpp cli_harness.cpp LIBS hb_app
   LABELS realtime SERIAL)

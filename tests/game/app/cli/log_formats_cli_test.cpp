@@ -1,13 +1,16 @@
-// The log's three formats as a user meets them (docs/log-format.md): the same
-// run logged as .csv, .csv.zst and .h5 replays the same bytes and renders the
-// same frames; an interrupted .csv.zst still reads and ends with its mark;
-// h5py reads the .h5, a column equal to an earlier one as a second name of
-// its dataset (skipped when h5py is missing); bad extensions and
-// broken files are refused with exit 2, naming the file.
+// The log's formats as a user meets them (docs/log-format.md): the same run
+// logged as .csv, .csv.zst, .h5 and .delta.h5 replays the same bytes,
+// renders the same frames and measures the same; an interrupted .csv.zst
+// still reads and ends with its mark; h5py reads the .h5, and the .delta.h5
+// with the plugin on HDF5_PLUGIN_PATH (not without it), a column equal to an
+// earlier one as a second name of its dataset (skipped when h5py is
+// missing); bad extensions and broken files are refused with exit 2, naming
+// the file.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 
@@ -21,9 +24,9 @@ namespace fs = std::filesystem;
 // the modified game under VHC with the simulated player: countdowns (an
 // empty field at most ticks), cues, role changes all show in the log
 const char* kRun = "run --stylus simulated --condition VHC --seed 7 --duration 12 ";
-const char* kFormats[] = {"log.csv", "log.csv.zst", "log.h5"};
+const char* kFormats[] = {"log.csv", "log.csv.zst", "log.h5", "log.delta.h5"};
 
-void record_three_formats(const fs::path& dir) {
+void record_every_format(const fs::path& dir) {
   for (const char* name : kFormats) {
     const Result r = run_hapticboard(std::string(kRun) + "--log " + quoted(dir / name) +
                                      " --events " + quoted(dir / (std::string(name) + ".jsonl")));
@@ -33,7 +36,7 @@ void record_three_formats(const fs::path& dir) {
 
 TEST(LogFormats, EachFormatReplaysTheSameBytes) {
   const auto dir = fresh_dir("log_formats_replay");
-  record_three_formats(dir);
+  record_every_format(dir);
   const std::string csv = read_file(dir / "log.csv");
   for (const char* name : kFormats) {
     const fs::path again = dir / (std::string("replayed_") + name + ".csv");
@@ -57,7 +60,7 @@ std::vector<std::string> frames_of(const fs::path& folder) {
 
 TEST(LogFormats, EachFormatRendersTheSameFrames) {
   const auto dir = fresh_dir("log_formats_render");
-  record_three_formats(dir);
+  record_every_format(dir);
   std::vector<std::vector<std::string>> frames;
   for (const char* name : kFormats) {
     const fs::path out = dir / (std::string("frames_") + name);
@@ -70,6 +73,31 @@ TEST(LogFormats, EachFormatRendersTheSameFrames) {
   ASSERT_EQ(frames[0].size(), 120u);
   EXPECT_TRUE(frames[1] == frames[0]) << "csv.zst frames differ from csv";
   EXPECT_TRUE(frames[2] == frames[0]) << "h5 frames differ from csv";
+  EXPECT_TRUE(frames[3] == frames[0]) << "delta.h5 frames differ from csv";
+  fs::remove_all(dir);
+}
+
+TEST(LogFormats, EachFormatMeasuresTheSame) {
+  const auto dir = fresh_dir("log_formats_measure");
+  // a whole trial, for the measures of its row
+  for (const char* name : kFormats) {
+    const Result r = run_hapticboard(
+        "run --stylus simulated --condition VHC --seed 5 --trials 1 --log " + quoted(dir / name) +
+        " --events " + quoted(dir / (std::string(name) + ".jsonl")));
+    ASSERT_EQ(r.status, 0) << name << ": " << r.err;
+  }
+  std::vector<std::string> outs;
+  for (const char* name : kFormats) {
+    const Result r =
+        run_hapticboard("measure " + quoted(dir / name) + " --events " +
+                        quoted(dir / (std::string(name) + ".jsonl")) + " --format csv");
+    ASSERT_EQ(r.status, 0) << name << ": " << r.err;
+    outs.push_back(r.out);
+  }
+  // a header and the trial's row
+  ASSERT_EQ(std::count(outs[0].begin(), outs[0].end(), '\n'), 2) << outs[0];
+  EXPECT_NE(outs[0].find("completion_time"), std::string::npos) << outs[0];
+  for (std::size_t i = 1; i < outs.size(); ++i) EXPECT_EQ(outs[i], outs[0]) << kFormats[i];
   fs::remove_all(dir);
 }
 
@@ -136,15 +164,15 @@ std::string python_with_h5py() {
   return "";
 }
 
-TEST(LogFormats, H5pyReadsTheH5AsTheCsvReads) {
-  const std::string py = python_with_h5py();
-  if (py.empty())
-    GTEST_SKIP() << "python3 has no h5py (Debian: python3-h5py, scripts/install-deps)";
-  const auto dir = fresh_dir("log_formats_h5py");
-  record_three_formats(dir);
+// h5py reads every column of the .h5 (or .delta.h5) at `h5` as the .csv
+// holds it, each dataset through the pipeline `filters` (HDF5's ids, in
+// order); `env` is put before the command (HDF5_PLUGIN_PATH=...). What the
+// script printed: "ok ROWS DATASETS"
+std::string check_with_h5py(const std::string& py, const fs::path& dir, const char* h5,
+                            const char* filters, const std::string& env) {
   const fs::path script = dir / "check.py";
   write_file(script, R"(import csv, math, sys, h5py
-path_h5, path_csv = sys.argv[1], sys.argv[2]
+path_h5, path_csv, filters = sys.argv[1], sys.argv[2], [int(x) for x in sys.argv[3].split(',')]
 with open(path_csv) as f:
     rows = list(csv.reader(line for line in f if not line.startswith('#')))
 header, rows = rows[0], rows[1:]
@@ -163,6 +191,9 @@ with h5py.File(path_h5, 'r') as f:
         d = f[name]
         assert d.dtype == 'float64' and d.shape == (len(rows),), name
         assert d.compression == 'gzip' and d.shuffle and d.chunks is not None, name
+        plist = d.id.get_create_plist()
+        pipeline = [plist.get_filter(k)[0] for k in range(plist.get_nfilters())]
+        assert pipeline == filters, (name, pipeline)
         # a second name of the first earlier column with its own dataset, the
         # same unit and the same values (equal fields: the same double)
         same = [j for j in own if unit[header[j]] == unit[name] and fields[j] == fields[i]]
@@ -184,25 +215,64 @@ assert address['tau_l_z'] == address['tau_l_x'] and address['f_out_x'] != addres
 print('ok', len(rows), len(own))
 )");
   const fs::path out = dir / "out.txt";
-  const std::string cmd = py + " " + quoted(script) + " " + quoted(dir / "log.h5") + " " +
-                          quoted(dir / "log.csv") + " > " + quoted(out) + " 2>&1";
+  const std::string cmd = env + " " + py + " " + quoted(script) + " " + quoted(dir / h5) + " " +
+                          quoted(dir / "log.csv") + " " + filters + " > " + quoted(out) + " 2>&1";
   const int status = std::system(cmd.c_str());
   EXPECT_EQ(status, 0) << read_file(out);
+  return read_file(out);
+}
+
+TEST(LogFormats, H5pyReadsTheH5AsTheCsvReads) {
+  const std::string py = python_with_h5py();
+  if (py.empty())
+    GTEST_SKIP() << "python3 has no h5py (Debian: python3-h5py, scripts/install-deps)";
+  const auto dir = fresh_dir("log_formats_h5py");
+  record_every_format(dir);
   // 39 datasets for 49 columns: the modified game's one role machine and
   // the cue (8 second names), and collected and faults, 0 like target in
-  // these 12 s
-  EXPECT_EQ(read_file(out), "ok 12000 39\n");
+  // these 12 s; the shuffle (2), then deflate (1): no plugin needed
+  EXPECT_EQ(check_with_h5py(py, dir, "log.h5", "2,1", "HDF5_PLUGIN_PATH=/nonexistent"),
+            "ok 12000 39\n");
+  fs::remove_all(dir);
+}
+
+TEST(LogFormats, H5pyReadsTheDeltaH5WithItsPluginAsTheCsvReads) {
+  const std::string py = python_with_h5py();
+  if (py.empty())
+    GTEST_SKIP() << "python3 has no h5py (Debian: python3-h5py, scripts/install-deps)";
+  const auto dir = fresh_dir("log_formats_h5py_delta");
+  record_every_format(dir);
+  // the delta (305) first, with the build's plugin
+  EXPECT_EQ(check_with_h5py(py, dir, "log.delta.h5", "305,2,1",
+                            "HDF5_PLUGIN_PATH=" + quoted(HB_H5_PLUGIN_DIR)),
+            "ok 12000 39\n");
+  // without it, h5py lists the columns but cannot read one
+  write_file(dir / "without.py", R"(import sys, h5py
+with h5py.File(sys.argv[1], 'r') as f:
+    assert 'hip_x' in f and f['hip_x'].shape == (12000,)
+    try:
+        f['hip_x'][:]
+        print('read')
+    except OSError:
+        print('refused')
+)");
+  const std::string cmd = "HDF5_PLUGIN_PATH=" + quoted(dir / "no_plugins") + " " + py + " " +
+                          quoted(dir / "without.py") + " " + quoted(dir / "log.delta.h5") + " > " +
+                          quoted(dir / "without.txt") + " 2>&1";
+  fs::create_directory(dir / "no_plugins");
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << read_file(dir / "without.txt");
+  EXPECT_EQ(read_file(dir / "without.txt"), "refused\n");
   fs::remove_all(dir);
 }
 
 TEST(LogFormats, AnotherExtensionIsRefused) {
   const auto dir = fresh_dir("log_formats_extension");
-  for (const char* name : {"log.txt", "log.zst", "log.hdf5", "log"}) {
+  for (const char* name : {"log.txt", "log.zst", "log.hdf5", "log", "log.delta"}) {
     const Result r = run_hapticboard(std::string(kRun) + "--log " + quoted(dir / name));
     EXPECT_EQ(r.status, 2) << name;
     EXPECT_NE(r.err.find((dir / name).string()), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("--log"), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find(".csv, .csv.zst or .h5"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(".csv, .csv.zst, .h5 or .delta.h5"), std::string::npos) << r.err;
   }
   EXPECT_EQ(entries_in(dir), 0u);
   fs::remove_all(dir);
@@ -222,16 +292,21 @@ void scribble(const fs::path& p) {
 
 TEST(LogFormats, ABrokenZstOrH5IsRefusedNamingTheFile) {
   const auto dir = fresh_dir("log_formats_broken");
-  record_three_formats(dir);
+  record_every_format(dir);
   fs::copy_file(dir / "log.csv.zst", dir / "cut.csv.zst");
   cut_to_half(dir / "cut.csv.zst");
   fs::copy_file(dir / "log.h5", dir / "cut.h5");
   cut_to_half(dir / "cut.h5");
   fs::copy_file(dir / "log.h5", dir / "scribbled.h5");
   scribble(dir / "scribbled.h5");
+  fs::copy_file(dir / "log.delta.h5", dir / "cut.delta.h5");
+  cut_to_half(dir / "cut.delta.h5");
+  fs::copy_file(dir / "log.delta.h5", dir / "scribbled.delta.h5");
+  scribble(dir / "scribbled.delta.h5");
   fs::copy_file(dir / "log.csv", dir / "text.h5");
   fs::copy_file(dir / "log.csv", dir / "text.csv.zst");
-  for (const char* name : {"cut.csv.zst", "cut.h5", "scribbled.h5", "text.h5", "text.csv.zst"}) {
+  for (const char* name : {"cut.csv.zst", "cut.h5", "scribbled.h5", "cut.delta.h5",
+                           "scribbled.delta.h5", "text.h5", "text.csv.zst"}) {
     const Result render = run_hapticboard("render " + quoted(dir / name) + " --events " +
                                           quoted(dir / "log.csv.jsonl") +
                                           " --size 64x48 --frames " + quoted(dir / "frames"));

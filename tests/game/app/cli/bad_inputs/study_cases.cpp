@@ -59,6 +59,8 @@ void people(std::vector<BadCase>& out) {
   out.push_back({"exp_log_trials_empty_item", {}, kExp + "--log-trials EC,,RE", {"--log-trials"}});
   out.push_back({"exp_video_trials_phase", {}, kExp + "--video-trials warmup", {"--video-trials"}});
   out.push_back({"exp_log_format_word", {}, kExp + "--log-format txt", {"--log-format", "txt"}});
+  out.push_back(
+      {"exp_log_format_h5delta", {}, kExp + "--log-format h5delta", {"--log-format", "h5delta"}});
   out.push_back({"exp_config_bad_key",
                  {{"c.json", "{\"negotiation\": {\"k_on\": 1}}"}},
                  kExp + "--config @c.json",
@@ -98,7 +100,7 @@ void merges(std::vector<BadCase>& out) {
 }
 
 void logs(std::vector<BadCase>& out) {
-  const char* exts[] = {"txt", "zst", "hdf5", "gz"};
+  const char* exts[] = {"txt", "zst", "hdf5", "gz", "delta"};
   for (const char* e : exts) {
     out.push_back({std::string("log_extension_") + e,
                    {},
@@ -111,6 +113,10 @@ void logs(std::vector<BadCase>& out) {
                  {"l.csv.zst"}});
   out.push_back(
       {"log_h5_not_hdf5", {{"l.h5", "not an hdf5 file"}}, "render @l.h5 --frames @f", {"l.h5"}});
+  out.push_back({"log_delta_h5_not_hdf5",
+                 {{"l.delta.h5", "not an hdf5 file"}},
+                 "render @l.delta.h5 --frames @f",
+                 {"l.delta.h5", "not an HDF5 file"}});
 }
 
 }  // namespace

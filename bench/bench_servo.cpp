@@ -103,6 +103,12 @@ void BM_ServoStepWithLogH5(benchmark::State& st) {
 }
 BENCHMARK(BM_ServoStepWithLogH5);
 
+// .delta.h5: the delta filter before the shuffle and deflate
+void BM_ServoStepWithLogH5Delta(benchmark::State& st) {
+  servo_step_with_log(st, "hb_bench_step.delta.h5");
+}
+BENCHMARK(BM_ServoStepWithLogH5Delta);
+
 // a whole minute of simulated play with its log committed; the counter
 // "log_bytes" is the file's size: the bytes per minute of each format
 void run_60s_with_log(benchmark::State& st, const char* name) {
@@ -134,6 +140,11 @@ void BM_Run60sWithLogH5(benchmark::State& st) {
   run_60s_with_log(st, "hb_bench_run.h5");
 }
 BENCHMARK(BM_Run60sWithLogH5)->Unit(benchmark::kMillisecond);
+
+void BM_Run60sWithLogH5Delta(benchmark::State& st) {
+  run_60s_with_log(st, "hb_bench_run.delta.h5");
+}
+BENCHMARK(BM_Run60sWithLogH5Delta)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace hb::game

@@ -1,6 +1,7 @@
 // The log's formats as a user meets them (docs/log-format.md): the same run
 // logged as .csv, .csv.zst, .h5 and .delta.h5 replays the same bytes,
-// renders the same frames and measures the same; an interrupted .csv.zst
+// renders the same frames and measures the same; an experiment writes
+// .delta.h5 logs with --log-format delta.h5; an interrupted .csv.zst
 // still reads and ends with its mark; h5py reads the .h5, and the .delta.h5
 // with the plugin on HDF5_PLUGIN_PATH (not without it), a column equal to an
 // earlier one as a second name of its dataset (skipped when h5py is
@@ -14,7 +15,10 @@
 #include <cstdlib>
 #include <fstream>
 
+#include <nlohmann/json.hpp>
+
 #include "cli_harness.h"
+#include "game/app/log_h5.h"
 
 namespace hb::test {
 namespace {
@@ -98,6 +102,38 @@ TEST(LogFormats, EachFormatMeasuresTheSame) {
   ASSERT_EQ(std::count(outs[0].begin(), outs[0].end(), '\n'), 2) << outs[0];
   EXPECT_NE(outs[0].find("completion_time"), std::string::npos) << outs[0];
   for (std::size_t i = 1; i < outs.size(); ++i) EXPECT_EQ(outs[i], outs[0]) << kFormats[i];
+  fs::remove_all(dir);
+}
+
+// experiment --log-format delta.h5: the chosen block's log is a .delta.h5
+// whose every dataset goes through the delta filter, and it measures as the
+// block's summary says
+TEST(LogFormats, AnExperimentWritesDeltaH5LogsWhenAsked) {
+  const auto dir = fresh_dir("log_formats_experiment");
+  const fs::path level = fs::path(HB_SOURCE_DIR) / "tests/game/app/cli/quick_modified.json";
+  const Result r = run_hapticboard("experiment --design exp2 --level " + quoted(level) + " --out " +
+                                   quoted(dir / "s") + " --log-trials EC:5 --log-format delta.h5");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const fs::path block = dir / "s" / "s001" / "b02_evaluation_EC";
+  const fs::path log = block.string() + ".delta.h5";
+  ASSERT_TRUE(fs::exists(log));
+  EXPECT_FALSE(fs::exists(block.string() + ".h5"));
+  const auto layout = game::app::read_h5_layout(log.string());
+  ASSERT_FALSE(layout.empty());
+  for (const auto& c : layout) EXPECT_EQ(c.filters, (std::vector<int>{305, 2, 1})) << c.name;
+  const Result m =
+      run_hapticboard("measure " + quoted(log) + " --events " +
+                      quoted(fs::path(block.string() + ".events.jsonl")) + " --format json");
+  ASSERT_EQ(m.status, 0) << m.err;
+  const auto trials = nlohmann::json::parse(read_file(block.string() + ".summary.json"))["trials"];
+  ASSERT_EQ(trials.size(), 5u);
+  std::string expected;
+  for (const auto& t : trials) expected += t.dump() + "\n";
+  std::string got;
+  for (std::size_t at = 0; at < m.out.size(); at = m.out.find('\n', at) + 1) {
+    got += nlohmann::json::parse(m.out.substr(at, m.out.find('\n', at) - at)).dump() + "\n";
+  }
+  EXPECT_EQ(got, expected);
   fs::remove_all(dir);
 }
 

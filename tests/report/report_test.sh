@@ -121,10 +121,10 @@ PY
   grep -q 'The outlier rule replaced 2 of 24 values' "$out/report.md" || fail "count not reported"
 }
 
-# Figure 3.5 from a run's log in each format: the .csv.zst and .h5 are
-# decoded by the program's own reader, so the figure is the .csv's, byte for byte
+# Figure 3.5 from a run's log in each format: the .csv.zst, .h5 and .delta.h5
+# are decoded by the program's own reader, so the figure is the .csv's, byte for byte
 case_compressed_log() {
-  for ext in csv csv.zst h5; do
+  for ext in csv csv.zst h5 delta.h5; do
     "$bin" run --stylus simulated --condition RE --duration 3 --log "$work/run.$ext" >/dev/null ||
       fail "run with --log run.$ext"
     rm -rf "$work/report_log_$ext"
@@ -132,7 +132,7 @@ case_compressed_log() {
       2>/dev/null || fail "report with --log run.$ext"
     [ -s "$work/report_log_$ext/figures/force_and_role_state.png" ] || fail "no figure from .$ext"
   done
-  for ext in csv.zst h5; do
+  for ext in csv.zst h5 delta.h5; do
     cmp -s "$work/report_log_csv/figures/force_and_role_state.png" \
       "$work/report_log_$ext/figures/force_and_role_state.png" || fail "the .$ext figure differs"
   done

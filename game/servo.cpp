@@ -107,8 +107,7 @@ void step_roles(const ServoParams& p, ServoState& st, bool calib, const Eigen::V
   if (calib) {
     haptics::calibration_add(st.calibration, f_hip);
     // under NG the human alone has control, as the icons show
-    st.view.role_state = {1, 1};
-    st.view.robot_level = 0.0;
+    show_role_icons(0.0, 1.0, st.view);
     return;
   }
   const haptics::RoleOutput ro = haptics::role_step(p.condition.roles, st.roles, {f_hip});
@@ -121,8 +120,7 @@ void step_roles(const ServoParams& p, ServoState& st, bool calib, const Eigen::V
   r.icon_robot = ro.robot_icon_level;
   r.icon_human = ro.human_icon_level;
   role_events(ro, out.sample, out);
-  st.view.role_state = r.state;
-  st.view.robot_level = ro.robot_icon_level;
+  show_role_icons(ro.robot_icon_level, ro.human_icon_level, st.view);
   if (p.condition.cues_on)
     r.cue_y_N = haptics::cue_step(p.condition.cues, st.cues, cue_state(ro)).cue_y_N;
 }
@@ -142,7 +140,7 @@ void begin_tick(const ServoParams& p, ServoState& st) noexcept {
   s.game = game_sample(p.rules, st.rules);
   s.path_point_u = controller_goal(p, st, b.rules, ball.position_u);
   s.roles.calibrating = calibrating(p, st);
-  update_game_view(p.rules, p.condition, st.rules, s, st.view);
+  update_game_view(p.rules, s, st.view);
 }
 
 }  // namespace

@@ -12,7 +12,8 @@ void init_game_view(const ModelParams& m, const RulesParams& rules,
   v.board_half_depth_u = m.board.depth_u / 2.0;
   v.ball_radius_u = m.board.ball_radius_u;
   v.countdown_game = rules.version == GameVersion::kModified;
-  v.roles_exchange = condition.roles.params.policy == haptics::PolicyKind::kFsm;
+  // the icons are drawn under VHC alone (thesis L494-503, scene_builder.h)
+  v.icons_visible = condition.condition == GuidanceCondition::kVisuoHapticCues;
   // experiment II explained the mechanism to the players (L535); experiment I did not (L336)
   v.roles_explained = rules.version == GameVersion::kModified;
   v.obstacle_count = static_cast<int>(solid_obstacles(rules.targets, v.obstacles));
@@ -33,28 +34,23 @@ void init_game_view(const ModelParams& m, const RulesParams& rules,
   }
 }
 
-void update_game_view(const RulesParams& rules, const ConditionParams& condition,
-                      const RulesState& st, const Sample& s, player::GameView& v) noexcept {
+void update_game_view(const RulesParams& rules, const Sample& s, player::GameView& v) noexcept {
   v.t_s = s.t_s;
   v.ball_u = s.ball_u;
   v.ball_velocity_u_per_s = s.ball_velocity_u_per_s;
   v.has_target = s.game.target >= 0 && !rules.targets.empty();
   v.in_pit = s.game.in_pit;
-  // a calibration game is played under NG: nothing to hand over or take
-  v.roles_exchange =
-      condition.roles.params.policy == haptics::PolicyKind::kFsm && !s.roles.calibrating;
   v.counting = s.game.countdown >= 0;
-  v.via_stage = st.via_stage;
   if (!v.has_target) return;
   const auto t = static_cast<std::size_t>(s.game.target);
   v.target_u = rules.targets[t].centre_u;
   v.target_radius_u = rules.targets[t].radius_u;
-  const bool via = !rules.via_points.empty();
-  v.entrance_u = via ? rules.via_points[t].entrance_u : v.target_u;
-  v.exit_u = via ? rules.via_points[t].exit_u : v.target_u;
-  const int left = st.exit_of;
-  v.leave_by_u =
-      via && left >= 0 ? rules.via_points[static_cast<std::size_t>(left)].exit_u : v.exit_u;
+}
+
+void show_role_icons(double robot_level, double human_level, player::GameView& v) noexcept {
+  if (!v.icons_visible) return;
+  v.icon_robot_scale = robot_level;
+  v.icon_human_scale = human_level;
 }
 
 }  // namespace hb::game

@@ -11,13 +11,16 @@
 
 namespace hb::game {
 
-// the parts that never change: the board, the pits, the condition
+// the parts that never change: the board, the pits, whether the icons are
+// drawn, the instructions
 void init_game_view(const ModelParams& model, const RulesParams& rules,
                     const ConditionParams& condition, player::GameView& view) noexcept;
 
-// the parts of this tick: ball, target, via stage, roles
-void update_game_view(const RulesParams& rules, const ConditionParams& condition,
-                      const RulesState& state, const Sample& sample,
+// the parts of this tick a person sees: ball, target, highlighted pit, countdown
+void update_game_view(const RulesParams& rules, const Sample& sample,
                       player::GameView& view) noexcept;
+
+// the icons' sizes as drawn, when they are drawn (VHC)
+void show_role_icons(double robot_level, double human_level, player::GameView& view) noexcept;
 
 }  // namespace hb::game

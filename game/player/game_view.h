@@ -5,7 +5,6 @@
 // haptics/ knows no game types: the game translates its state into this.
 
 #include <array>
-#include <cstdint>
 
 #include <Eigen/Core>
 
@@ -29,44 +28,50 @@ struct ViewPit {
   int corner_count = 0;
   int entrance_edge = 0;
   Eigen::Vector2d entrance_u{0.0, 0.0};
-  // a point just outside the entrance
+  // a point just outside the entrance: the players were told that a ball
+  // leaves a pit only toward its entrance (L470-472), its open end
   Eigen::Vector2d escape_u{0.0, 0.0};
 };
 
+// What a person at the apparatus perceives, and nothing more: the board as
+// drawn (ball, the cylinders and which one is the target by its colour, the
+// pits and the one that is highlighted, the countdown), the role icons only
+// when they are drawn (VHC), and what the protocol's instructions told (which
+// game, whether the mechanism was explained). The force and its vibration
+// reach the player through the stylus (Stylus::write_force_N). Not here, on
+// purpose: the condition, the role state, the thresholds, the controller's
+// via points and path (docs/simulated-player.md "What it perceives").
 struct GameView {
   double t_s = 0.0;
   double board_half_width_u = 40.0;
   double board_half_depth_u = 40.0;
   double ball_radius_u = 1.5;
   Eigen::Vector2d ball_u{0.0, 0.0};
+  // the ball's motion as seen (people perceive visual speed directly)
   Eigen::Vector2d ball_velocity_u_per_s{0.0, 0.0};
-  // false when there is no target (no game, or every trial done)
+  // false when no cylinder is coloured as the target (no game, or all done)
   bool has_target = false;
-  // the modified game: hold the ball on the target through a countdown
+  // the instructions: the modified game, hold the ball on the target
+  // through a countdown
   bool countdown_game = false;
+  // the cylinder coloured as the target
   Eigen::Vector2d target_u{0.0, 0.0};
   double target_radius_u = 2.0;
-  // the via points of the current target (modified game; else all = target)
-  Eigen::Vector2d entrance_u{0.0, 0.0};
-  Eigen::Vector2d exit_u{0.0, 0.0};
-  // 0: on the way to the entrance, 1: to the target, 2: out by the exit
-  int via_stage = 0;
-  // the exit the ball should leave by after a collection (stage 2)
-  Eigen::Vector2d leave_by_u{0.0, 0.0};
+  // the countdown is shown
   bool counting = false;
+  // the highlighted pit (the ball fell in), -1 for none
   int in_pit = -1;
   int pit_count = 0;
   std::array<ViewPit, kViewMaxPits> pits{};
   // every solid cylinder, the current target among them
   int obstacle_count = 0;
   std::array<ViewObstacle, kViewMaxObstacles> obstacles{};
-  // the role state of each axis (1..4, thesis Figures 3.4 and 3.14) and the
-  // robot's share of control in [0, 1] (what the icons show)
-  std::array<std::uint8_t, 2> role_state{1, 1};
-  double robot_level = 0.0;
-  // whether this run exchanges roles at all (RE and VHC)
-  bool roles_exchange = false;
-  // whether the player has been told about the mechanism (experiment II)
+  // the role icons (VHC, thesis L494-503): drawn or not, and their sizes as
+  // drawn, in [0, 1]; when they are not drawn the sizes stay at these values
+  bool icons_visible = false;
+  double icon_robot_scale = 0.0;
+  double icon_human_scale = 1.0;
+  // the instructions: whether the mechanism was explained (experiment II)
   bool roles_explained = false;
 };
 

@@ -33,6 +33,10 @@ constexpr PersonaDistribution kNovice{
     .handover_radius_u = {5.0, 8.0},
     .relax_patience_s = {2.0, 4.0},
     .shortcut_probability = {0.2, 0.4},
+    .corner_cut_u = {4.0, 7.0},
+    .glance_s = {0.35, 0.5},
+    .trust_learning = {0.2, 0.35},
+    .fight_patience_s = {2.0, 4.0},
 };
 
 // quick, predictive, well damped, quiet, careful near pits, uses the mechanism
@@ -57,6 +61,10 @@ constexpr PersonaDistribution kExpert{
     .handover_radius_u = {7.0, 10.0},
     .relax_patience_s = {2.0, 3.0},
     .shortcut_probability = {0.0, 0.0},
+    .corner_cut_u = {2.0, 4.0},
+    .glance_s = {0.2, 0.3},
+    .trust_learning = {0.1, 0.2},
+    .fight_patience_s = {1.5, 3.0},
 };
 
 // wants the lead: rarely hands over, always takes control, pushes hard
@@ -81,6 +89,10 @@ constexpr PersonaDistribution kDominant{
     .handover_radius_u = {5.0, 7.0},
     .relax_patience_s = {1.0, 2.0},
     .shortcut_probability = {0.0, 0.1},
+    .corner_cut_u = {3.0, 6.0},
+    .glance_s = {0.25, 0.4},
+    .trust_learning = {0.1, 0.2},
+    .fight_patience_s = {4.0, 8.0},
 };
 
 // lets the robot lead: hands over nearly always, takes control now and then
@@ -105,6 +117,10 @@ constexpr PersonaDistribution kSubmissive{
     .handover_radius_u = {8.0, 12.0},
     .relax_patience_s = {1.0, 2.0},
     .shortcut_probability = {0.0, 0.05},
+    .corner_cut_u = {2.0, 4.0},
+    .glance_s = {0.3, 0.45},
+    .trust_learning = {0.2, 0.3},
+    .fight_patience_s = {1.0, 2.0},
 };
 
 // an average player who never uses the mechanism on purpose (plays as under EC)
@@ -129,6 +145,10 @@ constexpr PersonaDistribution kUnaware{
     .handover_radius_u = {6.0, 8.0},
     .relax_patience_s = {2.0, 3.0},
     .shortcut_probability = {0.0, 0.1},
+    .corner_cut_u = {3.0, 6.0},
+    .glance_s = {0.3, 0.45},
+    .trust_learning = {0.1, 0.2},
+    .fight_patience_s = {2.0, 4.0},
 };
 
 double draw(PlayerRandom& rng, const Range& r) noexcept {
@@ -214,6 +234,10 @@ PlayerParams draw_subject(Persona persona, std::uint64_t seed) noexcept {
   p.handover_radius_u = draw(rng, d.handover_radius_u);
   p.relax_patience_s = draw(rng, d.relax_patience_s);
   p.shortcut_probability = draw(rng, d.shortcut_probability);
+  p.corner_cut_u = draw(rng, d.corner_cut_u);
+  p.glance_s = draw(rng, d.glance_s);
+  p.trust_learning = draw(rng, d.trust_learning);
+  p.fight_patience_s = draw(rng, d.fight_patience_s);
   p.play_seed = rng.next();
   return p;
 }

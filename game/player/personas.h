@@ -62,7 +62,8 @@ struct PersonaDistribution {
   Range pit_margin_u;
   Range lookahead_s;
   Range avoid_gain_N_per_u;
-  // probability of handing over at each corridor or target approach
+  // probability of handing over at the first corridor or target approach
+  // (the prior trust in the partner; learnt from then on)
   Range handover_probability;
   // probability of taking control at each return to the open board
   Range takeover_probability;
@@ -72,6 +73,16 @@ struct PersonaDistribution {
   Range relax_patience_s;
   // probability of heading straight for a target instead of its corridor
   Range shortcut_probability;
+  // how far before a corner of its route the player turns toward the next leg
+  Range corner_cut_u;
+  // how long a cue (an icon that changes, a vibration that starts) keeps
+  // the eyes off the board
+  Range glance_s;
+  // how much one relaxed approach moves the trust in the partner
+  Range trust_learning;
+  // how long the player fights a ball that does not go its way before it
+  // gives way to the partner for relax_patience_s
+  Range fight_patience_s;
 };
 
 // one subject: plain parameters, const while it plays
@@ -103,6 +114,10 @@ struct PlayerParams {
   // a relaxed player that is not relieved within this time steers again
   double relax_patience_s = 3.0;
   double shortcut_probability = 0.0;
+  double corner_cut_u = 4.0;
+  double glance_s = 0.3;
+  double trust_learning = 0.2;
+  double fight_patience_s = 3.0;
   // the seed of the motor noise and of the per-approach decisions
   std::uint64_t play_seed = 1;
 };

@@ -10,13 +10,16 @@
 namespace hb::game::player {
 namespace {
 
-// a percept's robot level above this means the robot leads (experiment II:
-// S1 0.1, S3 0.9; experiment I: S1 0.25, S3 0.5; docs/roles.md)
-constexpr double kRobotLeadsLevel = 0.45;
-// the role state number of Robot Control (S3; Figures 3.4 and 3.14)
-constexpr std::uint8_t kRobotControlState = 3;
-// the state number of the ramp back to human control (S4)
-constexpr std::uint8_t kReturnState = 4;
+// choice: the two pits that flank a target lie within this of it (the
+// modified level's: 3.5 u; its next pits: 20 u)
+constexpr double kCorridorReach_u = 8.0;
+// choice: an icon that grows or shrinks by this share of its range catches
+// the eye (the icons change over a transition of 0.5 s and more, L487-503)
+constexpr double kIconNoticed = 0.2;
+// choice: a vibration is felt once its envelope passes this (the buzz is
+// 0.5 N, the tremor 0.3 N: haptics/cues.h), with a 20 ms envelope
+constexpr double kVibrationFelt_N = 0.1;
+constexpr double kVibrationEnvelope_s = 0.02;
 // choice: a hand lets go of a force three times faster than it builds one
 constexpr double kReleaseSpeedup = 3.0;
 // choice: a player taking control raises its push by 3 N/s above its
@@ -47,6 +50,8 @@ constexpr double kArrived_u = 2.0;
 constexpr double kRouteLookahead_u = 16.0;
 // below this the intent has no direction worth pushing along (N)
 constexpr double kNoDirection_N = 1e-6;
+// below this a leg of the route has no direction (u)
+constexpr double kNoLength_u = 1e-9;
 // a pit is skipped only when the ball is this much farther than the margin
 // beyond one of its edge lines, far above the rounding of the distances
 // (about 1e-13 u), so that skipping never changes the push (u)
@@ -61,16 +66,45 @@ bool finite(const Eigen::Vector2d& v) noexcept {
   return std::isfinite(v.x()) && std::isfinite(v.y());
 }
 
-// the aim of the modified game: the via point of the stage (Figure 3.17)
-void perceive_modified(const PlayerParams& p, const GameView& v, Percept& out) noexcept {
-  if (v.via_stage == 0) {
-    out.aim_u = v.entrance_u;
-    const bool near = (v.ball_u - v.entrance_u).norm() < p.handover_radius_u;
-    out.zone = near ? PlayZone::kHandover : PlayZone::kOpen;
+// the point `cut_u` before a corner of the route: the corner itself while the
+// ball is farther, then a point on the next leg (a person turns before the
+// corner: pure pursuit of a point ahead)
+Eigen::Vector2d cut_toward(const Eigen::Vector2d& ball, const Eigen::Vector2d& corner,
+                           const Eigen::Vector2d& next, double cut_u) noexcept {
+  const double d = (ball - corner).norm();
+  const Eigen::Vector2d leg = next - corner;
+  if (d >= cut_u || leg.norm() < kNoLength_u) return corner;
+  return corner + leg.normalized() * std::min(cut_u - d, leg.norm());
+}
+
+// whether the ball is inside the corridor: nearer its target than its mouth
+bool in_corridor(const Eigen::Vector2d& ball, const Eigen::Vector2d& target,
+                 const Eigen::Vector2d& mouth) noexcept {
+  return (ball - target).norm() < (mouth - target).norm();
+}
+
+// the modified game: its own route, out of the corridor just left, to the
+// mouth of the target's corridor, and in to the target
+void perceive_modified(const PlayerParams& p, const GameView& v, const OwnRoute& r,
+                       Percept& out) noexcept {
+  const Eigen::Vector2d next = r.has_mouth ? r.mouth_u : v.target_u;
+  if (r.leaving && in_corridor(v.ball_u, r.left_target_u, r.left_mouth_u)) {
+    out.leg = 2;
+    out.aim_u = cut_toward(v.ball_u, r.left_mouth_u, next, p.corner_cut_u);
+    out.zone = PlayZone::kHandover;
     return;
   }
-  out.aim_u = v.via_stage == 1 ? v.target_u : v.leave_by_u;
-  out.zone = PlayZone::kHandover;
+  out.mouth_u = next;
+  if (!r.has_mouth || in_corridor(v.ball_u, v.target_u, r.mouth_u)) {
+    out.leg = 1;
+    out.aim_u = v.target_u;
+    out.zone = PlayZone::kHandover;
+    return;
+  }
+  out.leg = 0;
+  out.aim_u = cut_toward(v.ball_u, r.mouth_u, v.target_u, p.corner_cut_u);
+  const bool near = (v.ball_u - r.mouth_u).norm() < p.handover_radius_u;
+  out.zone = near ? PlayZone::kHandover : PlayZone::kOpen;
 }
 
 // the original game: for the target (round the cylinders: route()); near it
@@ -113,28 +147,30 @@ PlayerModel make_player_model(const PlayerParams& params, double m_per_u, double
   m.escalation_N_per_tick = kEscalation_N_per_s * dt_s;
   m.noise_gain = std::sqrt((2.0 - m.command_alpha) / m.command_alpha);
   m.patience_ticks = static_cast<int>(std::lround(params.relax_patience_s / dt_s));
+  m.glance_ticks = static_cast<int>(std::lround(params.glance_s / dt_s));
+  m.fight_patience_ticks = static_cast<int>(std::lround(params.fight_patience_s / dt_s));
+  m.vibration_alpha = 1.0 - std::exp(-dt_s / kVibrationEnvelope_s);
   m.workspace_half_u = limits.workspace_half_mm * 1e-3 / m_per_u;
   return m;
 }
 
-Percept perceive(const PlayerParams& params, const GameView& view) noexcept {
+Percept perceive(const PlayerParams& params, const GameView& view, const OwnRoute& route) noexcept {
   Percept out;
   out.ball_u = view.ball_u;
   out.ball_velocity_u_per_s = view.ball_velocity_u_per_s;
   out.in_pit = view.in_pit;
-  out.robot_level = view.robot_level;
-  out.role_state = view.role_state;
   out.target_u = view.target_u;
-  out.via_stage = view.via_stage;
   out.countdown_game = view.countdown_game;
-  out.entrance_u = view.entrance_u;
+  out.mouth_u = view.target_u;
+  out.icons_visible = view.icons_visible;
+  out.icon_robot_scale = view.icon_robot_scale;
   out.aim_u = view.ball_u;
   if (!view.has_target) return out;
   if (view.in_pit >= 0 && view.in_pit < view.pit_count) {
     out.aim_u = view.pits[static_cast<std::size_t>(view.in_pit)].escape_u;
     out.zone = PlayZone::kPit;
   } else if (view.countdown_game) {
-    perceive_modified(params, view, out);
+    perceive_modified(params, view, route, out);
   } else {
     perceive_original(params, view, out);
   }
@@ -161,6 +197,27 @@ double pit_distance_u(const ViewPit& pit, const Eigen::Vector2d& p,
   const double len = away.norm();
   out_dir = len > 0.0 ? Eigen::Vector2d(away / len) : Eigen::Vector2d(0.0, 0.0);
   return in ? -best : best;
+}
+
+bool corridor_mouth(const GameView& v, const Eigen::Vector2d& target_u,
+                    Eigen::Vector2d& mouth_u) noexcept {
+  // the two nearest pits within reach, by their distance to the target
+  int first = -1, second = -1;
+  double d_first = kCorridorReach_u, d_second = kCorridorReach_u;
+  for (int i = 0; i < std::min(v.pit_count, kViewMaxPits); ++i) {
+    Eigen::Vector2d dir;
+    const double d = pit_distance_u(v.pits[static_cast<std::size_t>(i)], target_u, dir);
+    if (d < d_first) {
+      second = first, d_second = d_first;
+      first = i, d_first = d;
+    } else if (d < d_second) {
+      second = i, d_second = d;
+    }
+  }
+  if (second < 0) return false;
+  mouth_u = 0.5 * (v.pits[static_cast<std::size_t>(first)].entrance_u +
+                   v.pits[static_cast<std::size_t>(second)].entrance_u);
+  return true;
 }
 
 namespace {
@@ -217,6 +274,7 @@ SimulatedPlayer::SimulatedPlayer(const PlayerParams& subject, double m_per_u, do
   state_.hand.position_u = hip_start_u;
   state_.hand.rest_u = hip_start_u;
   state_.rng = PlayerRandom(subject.play_seed);
+  state_.trust = subject.handover_probability;
 }
 
 void SimulatedPlayer::observe(const GameView& view) noexcept {
@@ -226,13 +284,30 @@ void SimulatedPlayer::observe(const GameView& view) noexcept {
     std::copy_n(view.pits.begin(), pit_count_, pits_.begin());
     std::transform(pits_.begin(), pits_.begin() + pit_count_, pit_bounds_.begin(), pit_bound);
   }
-  roles_exchange_ = view.roles_exchange;
   roles_explained_ = view.roles_explained;
-  Percept now = perceive(model_.params, view);
+  if (view.countdown_game) follow_target(view);
+  Percept now = perceive(model_.params, view, own_);
+  if (now.leg != 2) own_.leaving = false;
   if (now.zone == PlayZone::kOpen || now.zone == PlayZone::kHandover) route(view, now);
+  now.felt_N = state_.device_N;
+  now.vibration_N = state_.vibration_N;
   state_.head = (state_.head + 1) % kPerceptRing;
   state_.ring[static_cast<std::size_t>(state_.head)] = now;
   state_.filled = std::min(state_.filled + 1, kPerceptRing);
+}
+
+// the target's colour moved to another cylinder: the player finds the new
+// target's corridor, and remembers the one its ball is still in
+void SimulatedPlayer::follow_target(const GameView& view) noexcept {
+  if (!view.has_target || (has_target_ && view.target_u == target_u_)) return;
+  if (has_target_ && own_.has_mouth) {
+    own_.leaving = true;
+    own_.left_target_u = target_u_;
+    own_.left_mouth_u = own_.mouth_u;
+  }
+  has_target_ = true;
+  target_u_ = view.target_u;
+  own_.has_mouth = corridor_mouth(view, view.target_u, own_.mouth_u);
 }
 
 // the original game's cylinders stand in the way: plan a route round them
@@ -267,27 +342,67 @@ Percept SimulatedPlayer::seen() const noexcept {
     p.aim_u = p.ball_u;
     return p;
   }
-  Percept p = at_delay(model_.delay_ticks);
-  // make up part of the delay by extrapolating the ball (the prediction share)
-  const int back = std::min(model_.delay_ticks, state_.filled - 1);
-  const double ahead_s = model_.params.prediction * back * model_.dt_s;
-  p.ball_u += ahead_s * p.ball_velocity_u_per_s;
-  // the roles are felt in the hand, sooner than the ball is seen
+  const Percept& board = at_delay(model_.delay_ticks);
+  Percept p = board;
+  if (state_.glance_ticks > 0) {
+    // the eyes are on the icons: the board as it was when they left it
+    p = state_.glance_percept;
+    p.icons_visible = board.icons_visible;
+    p.icon_robot_scale = board.icon_robot_scale;
+  } else {
+    // make up part of the delay by extrapolating the ball (the prediction share)
+    const int back = std::min(model_.delay_ticks, state_.filled - 1);
+    const double ahead_s = model_.params.prediction * back * model_.dt_s;
+    p.ball_u += ahead_s * p.ball_velocity_u_per_s;
+  }
+  // the hand feels sooner than the eyes see
   const Percept& felt = at_delay(model_.haptic_delay_ticks);
-  p.role_state = felt.role_state;
-  p.robot_level = felt.robot_level;
+  p.felt_N = felt.felt_N;
+  p.vibration_N = felt.vibration_N;
   return p;
+}
+
+// a vibration that starts, or an icon that grows or shrinks, draws the eyes
+// from the ball to the icons for glance_s (a second task on the visual
+// channel, Wickens 2002; thesis L809): meanwhile the board is not watched
+void SimulatedPlayer::notice_cues(const Percept& s) noexcept {
+  const bool vibrating = s.vibration_N > kVibrationFelt_N;
+  const bool buzz = vibrating && !state_.vibrating;
+  state_.vibrating = vibrating;
+  const bool looking = state_.glance_ticks > 0;
+  const bool icon =
+      s.icons_visible && std::abs(s.icon_robot_scale - state_.noticed_icon_robot) > kIconNoticed;
+  // while the eyes are on the icons they follow every change
+  if (looking || icon) state_.noticed_icon_robot = s.icon_robot_scale;
+  if (looking) {
+    --state_.glance_ticks;
+  } else if (buzz || icon) {
+    state_.glance_ticks = model_.glance_ticks;
+    state_.glance_percept = s;
+  }
+}
+
+void SimulatedPlayer::end_relax(bool relieved) noexcept {
+  // the trust moves toward what this approach showed (a delta rule)
+  state_.trust += model_.params.trust_learning * ((relieved ? 1.0 : 0.0) - state_.trust);
+  state_.relaxed_here = false;
 }
 
 void SimulatedPlayer::enter_zone(PlayZone zone) noexcept {
   const PlayerParams& p = model_.params;
+  if (state_.relaxed_here && !state_.relax_failed) end_relax(true);
+  state_.relaxed_here = false;
+  state_.relax_failed = false;
   state_.zone = zone;
   state_.relaxed_ticks = 0;
-  // one decision per approach: in a hand-over zone "yield" is handing over,
-  // in the open it is taking control (thesis L659-706, Figure 3.22)
+  state_.unhappy_ticks = 0;
+  state_.giving_way_ticks = 0;
+  // one decision per approach: in a hand-over zone "yield" is handing over
+  // (as often as the player trusts the partner to guide), in the open it is
+  // taking control (thesis L659-706, Figure 3.22)
   const double u = state_.rng.uniform();
   if (zone == PlayZone::kHandover) {
-    state_.yield_here = u < p.handover_probability;
+    state_.yield_here = u < state_.trust;
   } else if (zone == PlayZone::kOpen) {
     state_.yield_here = u < p.takeover_probability;
   } else {
@@ -303,30 +418,69 @@ void SimulatedPlayer::enter_zone(PlayZone zone) noexcept {
   }
 }
 
+namespace {
+
+// whether the ball goes the player's way: toward the aim faster than
+// kProgress_u_per_s and more toward it than sideways, or already there
+bool going_my_way(const Percept& s) noexcept {
+  const Eigen::Vector2d to_aim = s.aim_u - s.ball_u;
+  const double distance = to_aim.norm();
+  if (distance < kArrived_u) return true;
+  const Eigen::Vector2d dir = to_aim / distance;
+  const double along = s.ball_velocity_u_per_s.dot(dir);
+  const double sideways = (s.ball_velocity_u_per_s - along * dir).norm();
+  return along > kProgress_u_per_s && along > sideways;
+}
+
+// what the cues say (VHC, explained to the players of experiment II): the
+// robot's icon the larger, or the hand vibrating, means the robot leads
+bool cues_say_robot_leads(const Percept& s, bool vibrating) noexcept {
+  return (s.icons_visible && s.icon_robot_scale > 0.5) || vibrating;
+}
+
+}  // namespace
+
 PlayMode SimulatedPlayer::choose_mode(const Percept& s) noexcept {
   const PlayerParams& p = model_.params;
-  // control coming back (S4) stiffens the spring under a hand that was
-  // pushing far from NIP; whoever feels it lets go until the ramp is over
-  if (roles_exchange_ && (s.role_state[0] == kReturnState || s.role_state[1] == kReturnState)) {
+  if (s.zone == PlayZone::kPit || s.zone == PlayZone::kNone) return PlayMode::kSteer;
+  // giving way after a fight that brought nothing: the partner may know
+  // better; for relax_patience_s, and on while the partner moves the ball
+  if (state_.giving_way_ticks > 0) {
+    const bool moving = s.ball_velocity_u_per_s.norm() > kProgress_u_per_s;
+    if (!moving) --state_.giving_way_ticks;
     return PlayMode::kRelax;
   }
-  const bool strategic = roles_exchange_ && (roles_explained_ || p.aware_unexplained);
-  if (!strategic || s.zone == PlayZone::kPit || s.zone == PlayZone::kNone) return PlayMode::kSteer;
-  const bool robot_leads = s.robot_level > kRobotLeadsLevel;
-  const bool wants_lead = s.zone == PlayZone::kOpen ? state_.yield_here : !state_.yield_here;
-  // push hard only while the robot holds control (S3): once control comes
-  // back (S4) the hand eases off, or the stiffening spring would pull hard
-  const bool robot_holds =
-      s.role_state[0] == kRobotControlState || s.role_state[1] == kRobotControlState;
-  if (wants_lead) return robot_holds ? PlayMode::kTakeOver : PlayMode::kSteer;
-  // relaxing: a person who is not relieved soon enough steers again; relief
-  // is the robot leading and the ball on its way (a robot that leans the
-  // ball on a cylinder in its way does not relieve anyone)
-  const Eigen::Vector2d to_aim = s.aim_u - s.ball_u;
-  const bool on_its_way = s.ball_velocity_u_per_s.dot(to_aim) > kProgress_u_per_s * to_aim.norm() ||
-                          to_aim.norm() < kArrived_u;
-  state_.relaxed_ticks = robot_leads && on_its_way ? 0 : state_.relaxed_ticks + 1;
-  return state_.relaxed_ticks > model_.patience_ticks ? PlayMode::kSteer : PlayMode::kRelax;
+  const bool strategic = roles_explained_ || p.aware_unexplained;
+  const bool wants_lead =
+      !strategic || (s.zone == PlayZone::kOpen ? state_.yield_here : !state_.yield_here);
+  const bool my_way = going_my_way(s);
+  const bool robot_signalled = cues_say_robot_leads(s, state_.vibrating);
+  if (wants_lead) return lead_mode(strategic, my_way && !robot_signalled);
+  // relaxing: a person who is not relieved soon enough steers again, and
+  // trusts the partner less; relief is the ball on its way, or the cues
+  // saying the partner has it
+  state_.relaxed_here = true;
+  state_.relaxed_ticks = my_way || robot_signalled ? 0 : state_.relaxed_ticks + 1;
+  if (state_.relaxed_ticks > model_.patience_ticks && !state_.relax_failed) {
+    end_relax(false);
+    state_.relax_failed = true;
+  }
+  // not relieved: it leads again, as one that wants to
+  return state_.relax_failed ? lead_mode(strategic, my_way && !robot_signalled) : PlayMode::kRelax;
+}
+
+// leading: the ball that does not follow (or cues that say the partner
+// leads) makes a strategic player push harder along its way after a
+// reaction time; a fight longer than its patience makes any player give way
+PlayMode SimulatedPlayer::lead_mode(bool strategic, bool satisfied) noexcept {
+  state_.unhappy_ticks = satisfied ? 0 : state_.unhappy_ticks + 1;
+  if (state_.unhappy_ticks > model_.fight_patience_ticks) {
+    state_.unhappy_ticks = 0;
+    state_.giving_way_ticks = model_.patience_ticks;
+    return PlayMode::kRelax;
+  }
+  const bool push = strategic && state_.unhappy_ticks > model_.delay_ticks;
+  return push ? PlayMode::kTakeOver : PlayMode::kSteer;
 }
 
 Eigen::Vector2d SimulatedPlayer::intent_N(const Percept& s, PlayMode mode) const noexcept {
@@ -417,12 +571,13 @@ Eigen::Vector2d SimulatedPlayer::read_position_u(std::int64_t tick) noexcept {
   // cutting short: on the way in straight for the target, on the way out
   // straight for the next corridor, across the pit beside it
   const bool cut_short = state_.shortcut_here && s.countdown_game && s.zone != PlayZone::kPit;
-  if (cut_short && s.via_stage == 0) s.aim_u = s.target_u;
-  if (cut_short && s.via_stage == 2) s.aim_u = s.entrance_u;
+  if (cut_short && s.leg == 0) s.aim_u = s.target_u;
+  if (cut_short && s.leg == 2) s.aim_u = s.mouth_u;
+  notice_cues(s);
   state_.mode = choose_mode(s);
   state_.takeover_ticks = state_.mode == PlayMode::kTakeOver ? state_.takeover_ticks + 1 : 0;
   Eigen::Vector2d intent = intent_N(s, state_.mode) + avoidance_N(s) + detour_N(s);
-  intent = saturate(intent, model_.params.max_force_N);
+  intent = yield_to_felt(saturate(intent, model_.params.max_force_N), s);
   if (!finite(intent)) intent.setZero();
   const bool falling = intent.squaredNorm() < state_.command_N.squaredNorm();
   const double alpha = falling ? model_.release_alpha : model_.command_alpha;
@@ -432,10 +587,24 @@ Eigen::Vector2d SimulatedPlayer::read_position_u(std::int64_t tick) noexcept {
   return state_.hand.position_u;
 }
 
+// a force in the hand above what the player would push itself (a spring
+// that stiffens under a stretched hand, thesis L801) makes the arm give way:
+// the push falls in the ratio, felt after the haptic delay (a long-latency
+// response, 50-100 ms)
+Eigen::Vector2d SimulatedPlayer::yield_to_felt(const Eigen::Vector2d& intent,
+                                               const Percept& s) const noexcept {
+  const double felt = s.felt_N.norm();
+  const double own = model_.params.max_force_N;
+  return felt > own ? Eigen::Vector2d(intent * (own / felt)) : intent;
+}
+
 void SimulatedPlayer::write_force_N(const Eigen::Vector3d& force_N) noexcept {
   // y is the vibrotactile cue: felt, but off the board plane
   const Eigen::Vector2d f{force_N.x(), force_N.z()};
   state_.device_N = finite(f) ? f : Eigen::Vector2d(0.0, 0.0);
+  // the vibration's envelope: the rectified cue, low-passed
+  const double cue = std::isfinite(force_N.y()) ? std::abs(force_N.y()) : 0.0;
+  state_.vibration_N += model_.vibration_alpha * (cue - state_.vibration_N);
 }
 
 }  // namespace hb::game::player

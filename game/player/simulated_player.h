@@ -2,13 +2,19 @@
 // The simulated player (`--stylus simulated --persona NAME`): a person's hand
 // on the stylus, driven by what the person sees of the game.
 //
-// Each tick: observe() stores what is visible now in a ring; the player acts
-// on what it saw visual_delay_s ago (extrapolated by its prediction share),
-// plans an aim point (via points, the escape point of a pit), decides whether
-// to steer, relax (hand control over) or push (take control), low-passes the
-// intent, adds signal-dependent noise and feeds the voluntary force to the
-// same hand model as the scripted force mode, which also feels the rendered
-// force. Nothing allocates after construction. docs/simulated-player.md.
+// It perceives only what a person at the apparatus perceives (GameView, and
+// the force at the stylus). Each tick: observe() stores what is visible now
+// in a ring, with the force felt; the player acts on what it saw
+// visual_delay_s ago (extrapolated by its prediction share) and on what it
+// felt haptic_delay_s ago. It plans its own aim point (the mouth of the
+// target's corridor it sees between the pits, corners cut; the escape point
+// of a pit), decides whether to steer, relax (hoping the partner guides) or
+// push harder (the ball does not go its way), yields when the felt force
+// exceeds what it would push itself, glances at the icons when a cue draws
+// its eyes, low-passes the intent, adds signal-dependent noise and feeds the
+// voluntary force to the same hand model as the scripted force mode, which
+// also feels the rendered force. Nothing allocates after construction.
+// docs/simulated-player.md.
 
 #include <array>
 #include <cstdint>
@@ -40,24 +46,47 @@ enum class PlayZone : std::uint8_t {
 // what the player does with its hand this tick
 enum class PlayMode : std::uint8_t { kSteer, kRelax, kTakeOver };
 
-// what the player saw at one tick (the pits do not move: taken from the view)
+// what the player saw and felt at one tick (the pits do not move: taken
+// from the view)
 struct Percept {
   Eigen::Vector2d ball_u{0.0, 0.0};
   Eigen::Vector2d ball_velocity_u_per_s{0.0, 0.0};
   Eigen::Vector2d aim_u{0.0, 0.0};
   PlayZone zone = PlayZone::kNone;
   int in_pit = -1;
-  // the robot's share of control as shown or felt, and the role states
-  double robot_level = 0.0;
-  std::array<std::uint8_t, 2> role_state{1, 1};
   // the target itself, for a player who cuts the corner to it
   Eigen::Vector2d target_u{0.0, 0.0};
-  int via_stage = 0;
+  // the player's own leg of its route (modified game): 0 toward the mouth of
+  // the target's corridor, 1 in it, 2 out of the corridor just left
+  int leg = 0;
   // the modified game, whose corridors a careless player cuts short, and
-  // the entrance of the target's corridor
+  // the mouth of the target's corridor as the player sees it
   bool countdown_game = false;
-  Eigen::Vector2d entrance_u{0.0, 0.0};
+  Eigen::Vector2d mouth_u{0.0, 0.0};
+  // the role icons as drawn (VHC), seen with the board
+  bool icons_visible = false;
+  double icon_robot_scale = 0.0;
+  // felt in the hand: the board-plane force and the vibration's envelope
+  Eigen::Vector2d felt_N{0.0, 0.0};
+  double vibration_N = 0.0;
 };
+
+// the player's own route to the target (modified game), derived from what it
+// sees when the target's colour moves to another cylinder
+struct OwnRoute {
+  bool has_mouth = false;
+  Eigen::Vector2d mouth_u{0.0, 0.0};
+  // the corridor the ball is still in after a collection
+  bool leaving = false;
+  Eigen::Vector2d left_target_u{0.0, 0.0};
+  Eigen::Vector2d left_mouth_u{0.0, 0.0};
+};
+
+// the mouth of the corridor a target lies in, as a person sees it: midway
+// between the entrances of the two pits nearest the target, which flank it
+// (L470-472); false when fewer than two pits lie near the target
+bool corridor_mouth(const GameView& view, const Eigen::Vector2d& target_u,
+                    Eigen::Vector2d& mouth_u) noexcept;
 
 // the lines of a convex pit's edges, each with its outward unit normal: a
 // convex pit lies behind every line, so a point farther than a margin beyond
@@ -87,6 +116,9 @@ struct PlayerModel {
   double escalation_N_per_tick = 0.0;
   double noise_gain = 1.0;  // makes the filtered noise unit variance
   int patience_ticks = 3000;
+  int glance_ticks = 300;
+  int fight_patience_ticks = 3000;
+  double vibration_alpha = 0.0;  // the envelope's low-pass weight per tick
   Eigen::Vector2d workspace_half_u{40.0, 40.0};
 };
 
@@ -116,6 +148,21 @@ struct PlayerState {
   double detour_sign = 1.0;
   int relaxed_ticks = 0;
   bool avoiding = false;
+  // the belief that the partner helps when the hand relaxes (L706): starts
+  // at the subject's handover_probability, learnt from every relaxed approach
+  double trust = 0.0;
+  bool relax_failed = false;
+  bool relaxed_here = false;
+  // a wanted lead that the ball does not follow, for this long, and the
+  // time left of giving way after a fight that brought nothing
+  int unhappy_ticks = 0;
+  int giving_way_ticks = 0;
+  // a cue drew the eyes to the icons: the board is not watched meanwhile
+  int glance_ticks = 0;
+  Percept glance_percept;
+  double noticed_icon_robot = 0.0;
+  bool vibrating = false;
+  double vibration_N = 0.0;
   // the motor noise and the per-approach decisions
   PlayerRandom rng{1};
 };
@@ -123,8 +170,9 @@ struct PlayerState {
 PlayerModel make_player_model(const PlayerParams& params, double m_per_u, double dt_s,
                               const DeviceLimits& limits);
 
-// the aim and zone of a view: via points, escape point, or target centre
-Percept perceive(const PlayerParams& params, const GameView& view) noexcept;
+// the aim and zone of a view: the player's own route, the escape point of a
+// pit, or the target centre
+Percept perceive(const PlayerParams& params, const GameView& view, const OwnRoute& route) noexcept;
 
 // signed distance from p to a view pit (negative inside) and the unit
 // direction out of it at the nearest boundary point
@@ -151,11 +199,16 @@ class SimulatedPlayer final : public Stylus, public Onlooker {
   const Percept& at_delay(int ticks) const noexcept;
   void enter_zone(PlayZone zone) noexcept;
   PlayMode choose_mode(const Percept& seen) noexcept;
+  PlayMode lead_mode(bool strategic, bool satisfied) noexcept;
   Eigen::Vector2d intent_N(const Percept& seen, PlayMode mode) const noexcept;
   Eigen::Vector2d avoidance_N(const Percept& seen) noexcept;
   Eigen::Vector2d noisy_voluntary_N() noexcept;
   Eigen::Vector2d detour_N(const Percept& seen) noexcept;
+  Eigen::Vector2d yield_to_felt(const Eigen::Vector2d& intent, const Percept& seen) const noexcept;
   void route(const GameView& view, Percept& now) noexcept;
+  void follow_target(const GameView& view) noexcept;
+  void notice_cues(const Percept& seen) noexcept;
+  void end_relax(bool relieved) noexcept;
 
   PlayerModel model_;
   PlayerState state_;
@@ -169,8 +222,11 @@ class SimulatedPlayer final : public Stylus, public Onlooker {
   PathPlanner planner_;
   Eigen::Vector2d planned_target_u_{0.0, 0.0};
   bool route_planned_ = false;
-  bool roles_exchange_ = false;
   bool roles_explained_ = false;
+  // the player's own route in the modified game
+  OwnRoute own_;
+  bool has_target_ = false;
+  Eigen::Vector2d target_u_{0.0, 0.0};
 };
 
 }  // namespace hb::game::player

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <numbers>
 
 #include <gtest/gtest.h>
 
@@ -30,18 +31,47 @@ GameView open_view(const Eigen::Vector2d& ball, const Eigen::Vector2d& target) {
   v.countdown_game = true;
   v.ball_u = ball;
   v.target_u = target;
-  v.entrance_u = target;
-  v.exit_u = target;
-  v.leave_by_u = target;
   return v;
 }
 
-// in target (24, -24)'s corridor of a game that exchanges roles, explained
+// near target (24, -24), which no pits flank, of a game whose mechanism was
+// explained: a hand-over zone
 GameView corridor_view(const Eigen::Vector2d& ball) {
   GameView v = open_view(ball, {24.0, -24.0});
-  v.via_stage = 1;
-  v.roles_exchange = true;
   v.roles_explained = true;
+  return v;
+}
+
+// a pit of the modified level (assets/levels/modified.json), entrance edge 3
+ViewPit level_pit(std::array<Eigen::Vector2d, 4> corners) {
+  ViewPit p;
+  p.corners_u = corners;
+  p.corner_count = 4;
+  p.entrance_edge = 3;
+  p.entrance_u = 0.5 * (corners[3] + corners[0]);
+  return p;
+}
+
+// the modified level's four pits round targets (24, -24) and (24, 24)
+GameView level_view(const Eigen::Vector2d& ball, const Eigen::Vector2d& target) {
+  GameView v = open_view(ball, target);
+  v.pit_count = 4;
+  v.pits[0] = level_pit({Eigen::Vector2d{16.617, -11.6673},
+                         {33.5876, -28.6378},
+                         {37.8302, -24.3952},
+                         {20.8597, -7.4246}});
+  v.pits[1] = level_pit({Eigen::Vector2d{11.6673, -16.617},
+                         {28.6378, -33.5876},
+                         {24.3952, -37.8302},
+                         {7.4246, -20.8597}});
+  v.pits[2] = level_pit({Eigen::Vector2d{11.6673, 16.617},
+                         {28.6378, 33.5876},
+                         {24.3952, 37.8302},
+                         {7.4246, 20.8597}});
+  v.pits[3] = level_pit({Eigen::Vector2d{16.617, 11.6673},
+                         {33.5876, 28.6378},
+                         {37.8302, 24.3952},
+                         {20.8597, 7.4246}});
   return v;
 }
 
@@ -149,35 +179,59 @@ TEST(SimulatedPlayer, APitThatIsNotConvexHasNoBoundAndIsAlwaysMeasured) {
   EXPECT_FALSE(beyond_pit(bound, {100.0, 100.0}, 0.0));
 }
 
-TEST(SimulatedPlayer, AimsAtTheViaPointOfTheStageAndTheEscapeInAPit) {
-  const PlayerParams p = draw_subject(Persona::kExpert, 1);
-  GameView v = open_view({0.0, 0.0}, {24.0, -24.0});
-  v.entrance_u = {12.7, -12.7};
-  v.leave_by_u = {10.6, -10.6};
-  EXPECT_EQ(perceive(p, v).aim_u, v.entrance_u);
-  EXPECT_EQ(perceive(p, v).zone, PlayZone::kOpen);
-  v.via_stage = 1;
-  EXPECT_EQ(perceive(p, v).aim_u, v.target_u);
-  EXPECT_EQ(perceive(p, v).zone, PlayZone::kHandover);
-  v.via_stage = 2;
-  EXPECT_EQ(perceive(p, v).aim_u, v.leave_by_u);
-  v.pit_count = 1;
-  v.pits[0] = square_pit();
+TEST(SimulatedPlayer, FindsTheMouthOfTheTargetsCorridorBetweenItsPits) {
+  Eigen::Vector2d mouth;
+  ASSERT_TRUE(corridor_mouth(level_view({0.0, 0.0}, {24.0, -24.0}), {24.0, -24.0}, mouth));
+  // midway between the two pits' inner ends, on the diagonal, 20 u out
+  EXPECT_NEAR(mouth.x(), 14.1421, 1e-3);
+  EXPECT_NEAR(mouth.y(), -14.1421, 1e-3);
+  ASSERT_TRUE(corridor_mouth(level_view({0.0, 0.0}, {24.0, 24.0}), {24.0, 24.0}, mouth));
+  EXPECT_NEAR(mouth.y(), 14.1421, 1e-3);
+  // no pits near the target: no corridor
+  EXPECT_FALSE(corridor_mouth(level_view({0.0, 0.0}, {-24.0, 0.0}), {-24.0, 0.0}, mouth));
+}
+
+TEST(SimulatedPlayer, AimsAtTheMouthThenTheTargetCuttingTheCornerAndTheEscapeInAPit) {
+  PlayerParams p = draw_subject(Persona::kExpert, 1);
+  p.corner_cut_u = 4.0;
+  OwnRoute route;
+  route.has_mouth = true;
+  route.mouth_u = {14.1421, -14.1421};
+  GameView v = level_view({0.0, 0.0}, {24.0, -24.0});
+  // far from the mouth: for the mouth, in the open
+  Percept far = perceive(p, v, route);
+  EXPECT_EQ(far.leg, 0);
+  EXPECT_EQ(far.aim_u, route.mouth_u);
+  EXPECT_EQ(far.zone, PlayZone::kOpen);
+  // 2 u short of the mouth: 2 u past it, toward the target (the corner cut)
+  v.ball_u = {14.1421 - 2.0, -14.1421};
+  const Percept near = perceive(p, v, route);
+  EXPECT_EQ(near.leg, 0);
+  EXPECT_NEAR((near.aim_u - route.mouth_u).norm(), 2.0, 1e-9);
+  EXPECT_GT(near.aim_u.x(), route.mouth_u.x());
+  EXPECT_EQ(near.zone, PlayZone::kHandover);
+  // in the corridor: for the target
+  v.ball_u = {18.0, -18.0};
+  EXPECT_EQ(perceive(p, v, route).leg, 1);
+  EXPECT_EQ(perceive(p, v, route).aim_u, v.target_u);
+  // a ball in a pit: the escape point
   v.in_pit = 0;
-  EXPECT_EQ(perceive(p, v).aim_u, v.pits[0].escape_u);
-  EXPECT_EQ(perceive(p, v).zone, PlayZone::kPit);
+  v.pits[0].escape_u = {17.0, -8.0};
+  EXPECT_EQ(perceive(p, v, route).aim_u, v.pits[0].escape_u);
+  EXPECT_EQ(perceive(p, v, route).zone, PlayZone::kPit);
 }
 
 TEST(SimulatedPlayer, PushesTowardTheTargetWithinItsMaximumForce) {
   const PlayerParams p = draw_subject(Persona::kNovice, 3);
   SimulatedPlayer player(p, kMPerU, kDt_s, {0.0, 0.0});
-  run(player, open_view({0.0, 0.0}, {30.0, 0.0}), 2000, {0.0, 0.0}, 0.25);
+  // 0.6 s: before a ball that does not move counts as stuck (0.7 s)
+  run(player, open_view({0.0, 0.0}, {30.0, 0.0}), 600, {0.0, 0.0}, 0.25);
   const Eigen::Vector2d f = player.state().voluntary_N;
   EXPECT_GT(f.x(), 0.5 * p.cruise_fraction * p.max_force_N);
   EXPECT_LE(f.norm(), p.max_force_N + 1e-12);
 }
 
-TEST(SimulatedPlayer, RelaxesNearTheTargetWhenRolesExchange) {
+TEST(SimulatedPlayer, RelaxesNearTheTargetWhenItTrustsThePartner) {
   const PlayerParams p = draw_subject(Persona::kSubmissive, 1);
   ASSERT_GT(p.handover_probability, 0.9);
   SimulatedPlayer player(p, kMPerU, kDt_s, {0.0, 0.0});
@@ -194,12 +248,13 @@ TEST(SimulatedPlayer, ARobotThatLeavesTheBallStillDoesNotRelieveARelaxedHand) {
   p.handover_probability = 1.0;
   p.relax_patience_s = 1.0;
   GameView v = corridor_view({0.0, 0.0});
-  v.role_state = {3, 3};  // the robot holds control
-  v.robot_level = 0.9;
-  // the ball does not move: after the 1 s patience the player steers again
+  // the ball does not move: after the 1 s patience the player leads again,
+  // trusting the partner less (a delta rule on this failed hand-over)
   SimulatedPlayer still(p, kMPerU, kDt_s, {0.0, 0.0});
   run(still, v, 1500, {0.0, 0.0}, 0.45);
-  EXPECT_EQ(still.state().mode, PlayMode::kSteer);
+  EXPECT_NE(still.state().mode, PlayMode::kRelax);
+  EXPECT_GT(still.state().voluntary_N.norm(), 0.5);
+  EXPECT_NEAR(still.state().trust, 1.0 - p.trust_learning, 1e-12);
   // the ball rolls toward the target at 2 u/s: the player stays relaxed
   v.ball_velocity_u_per_s = Eigen::Vector2d(1.0, -1.0).normalized() * 2.0;
   SimulatedPlayer relieved(p, kMPerU, kDt_s, {0.0, 0.0});
@@ -208,25 +263,24 @@ TEST(SimulatedPlayer, ARobotThatLeavesTheBallStillDoesNotRelieveARelaxedHand) {
 }
 
 TEST(SimulatedPlayer, ACarelessPlayerLeavesForTheNextCorridorAcrossThePit) {
-  // stage 2 at target 0 (24, -24): out by the exit, diagonally toward the
-  // centre (-x, +z), while the next corridor's entrance lies straight along +z
-  GameView v = open_view({20.0, -20.0}, {24.0, 24.0});
-  v.via_stage = 2;
-  v.leave_by_u = {10.6, -10.6};
-  v.entrance_u = {20.0, 12.7};
+  // target (24, -24) collected, the ball still in its corridor at (20, -20):
+  // out by the corridor's mouth, diagonally toward the centre (-x, +z), while
+  // the next corridor's mouth lies straight along +z
   for (const double shortcut : {0.0, 1.0}) {
     PlayerParams p = draw_subject(Persona::kNovice, 1);
     p.shortcut_probability = shortcut;
+    p.corner_cut_u = 2.0;
     SimulatedPlayer player(p, kMPerU, kDt_s, {20.0, -20.0});
+    run(player, level_view({20.0, -20.0}, {24.0, -24.0}), 10, {20.0, -20.0}, 0.25);
     // 0.5 s: past the visual delay, before a still ball counts as stuck
-    run(player, v, 500, {20.0, -20.0}, 0.25);
+    run(player, level_view({20.0, -20.0}, {24.0, 24.0}), 500, {20.0, -20.0}, 0.25);
     const Eigen::Vector2d f = player.state().command_N;
     SCOPED_TRACE(shortcut);
     EXPECT_GT(f.y(), 0.0);
     if (shortcut > 0.0) {
-      EXPECT_LT(std::abs(f.x()), 0.2 * f.norm());  // straight for the entrance
+      EXPECT_LT(std::abs(f.x()), 0.3 * f.norm());  // straight for the next mouth
     } else {
-      EXPECT_LT(f.x(), -0.5 * f.norm());  // back out by the exit
+      EXPECT_LT(f.x(), -0.5 * f.norm());  // back out by the mouth
     }
   }
 }
@@ -246,6 +300,8 @@ TEST(SimulatedPlayer, StillPushesAwayFromAPitWhileRelaxed) {
 TEST(SimulatedPlayer, MotorNoiseGrowsWithTheCommand) {
   PlayerParams p = draw_subject(Persona::kNovice, 5);
   p.kd_Ns_per_u = 0.0;
+  // a ball that never moves would end in a fight given up; not here
+  p.fight_patience_s = 1000.0;
   // the spread of the voluntary force across its mean, for a small and a large intent
   auto spread = [&](double distance_u) {
     SimulatedPlayer player(p, kMPerU, kDt_s, {0.0, 0.0});
@@ -275,6 +331,72 @@ TEST(SimulatedPlayer, TheSameSeedGivesTheSameBytes) {
   const Eigen::Vector2d ha = run(a, v, 3000, {0.0, 0.0}, 0.25);
   const Eigen::Vector2d hb = run(b, v, 3000, {0.0, 0.0}, 0.25);
   EXPECT_EQ(std::memcmp(ha.data(), hb.data(), sizeof(double) * 2), 0);
+}
+
+// n ticks against a constant force in the hand (the vibration on y)
+void push_against(SimulatedPlayer& player, const GameView& view, int n,
+                  const Eigen::Vector2d& force_N, double vibration_N = 0.0) {
+  for (int t = 0; t < n; ++t) {
+    player.observe(view);
+    (void)player.read_position_u(t);
+    const double y = vibration_N * std::sin(2.0 * std::numbers::pi * 100.0 * t * kDt_s);
+    player.write_force_N({force_N.x(), y, force_N.y()});
+  }
+}
+
+TEST(SimulatedPlayer, TheArmGivesWayToAForceAboveItsOwnPush) {
+  const PlayerParams p = draw_subject(Persona::kNovice, 3);
+  const GameView v = open_view({0.0, 0.0}, {30.0, 0.0});
+  SimulatedPlayer easy(p, kMPerU, kDt_s, {0.0, 0.0});
+  push_against(easy, v, 2000, {-1.0, 0.0});
+  SimulatedPlayer hard(p, kMPerU, kDt_s, {0.0, 0.0});
+  push_against(hard, v, 2000, {-6.0, 0.0});
+  // against 1 N it pushes its cruise force; against 6 N it gives way in the
+  // ratio of its own maximum to the force felt
+  const double cruise = p.cruise_fraction * p.max_force_N;
+  EXPECT_GT(easy.state().command_N.x(), 0.9 * cruise);
+  EXPECT_LT(hard.state().command_N.x(), 1.05 * cruise * p.max_force_N / 6.0);
+}
+
+TEST(SimulatedPlayer, AVibrationThatStartsTakesTheEyesOffTheBoardForAGlance) {
+  PlayerParams p = draw_subject(Persona::kExpert, 2);
+  p.glance_s = 0.4;
+  SimulatedPlayer player(p, kMPerU, kDt_s, {0.0, 0.0});
+  // targets 6 u away: near enough that a ball that does not move is not stuck
+  push_against(player, open_view({0.0, 0.0}, {6.0, 0.0}), 1000, {0.0, 0.0});
+  EXPECT_EQ(player.state().glance_ticks, 0);
+  // the buzz starts (0.5 N at 100 Hz) and the target jumps to +z
+  const GameView moved = open_view({0.0, 0.0}, {0.0, 6.0});
+  push_against(player, moved, 150, {0.0, 0.0}, 0.5);
+  EXPECT_GT(player.state().glance_ticks, 0);
+  // during the glance the player still pushes for the old target...
+  push_against(player, moved, 150, {0.0, 0.0}, 0.5);
+  EXPECT_GT(player.state().command_N.x(), 3.0 * std::abs(player.state().command_N.y()));
+  // ...and after it (0.4 s), for the new one
+  push_against(player, moved, 1200, {0.0, 0.0}, 0.5);
+  EXPECT_EQ(player.state().glance_ticks, 0);
+  EXPECT_GT(player.state().command_N.y(), 3.0 * std::abs(player.state().command_N.x()));
+}
+
+TEST(SimulatedPlayer, ARelaxedApproachThatTheBallFollowsRaisesTheTrust) {
+  PlayerParams p = draw_subject(Persona::kSubmissive, 1);
+  p.handover_probability = 0.5;
+  p.trust_learning = 0.25;
+  // a hand-over zone where the ball rolls toward the target: relieved; the
+  // trust rises when the player leaves the zone (the target is reached)
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    p.play_seed = seed;
+    SimulatedPlayer player(p, kMPerU, kDt_s, {0.0, 0.0});
+    GameView v = corridor_view({0.0, 0.0});
+    v.ball_velocity_u_per_s = Eigen::Vector2d(1.0, -1.0).normalized() * 2.0;
+    run(player, v, 1000, {0.0, 0.0}, 0.45);
+    if (player.state().mode != PlayMode::kRelax) continue;  // this approach it did not yield
+    v.has_target = false;
+    run(player, v, 400, {0.0, 0.0}, 0.45);
+    EXPECT_NEAR(player.state().trust, 0.5 + 0.25 * 0.5, 1e-12);
+    return;
+  }
+  FAIL() << "no seed of 20 yielded with a trust of 0.5";
 }
 
 }  // namespace

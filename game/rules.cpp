@@ -102,6 +102,14 @@ void complete_target(const RulesParams& p, RulesState& s, double t_s, const Eige
     return;
   }
   end_trial(p, s, t_s, ball, out);
+  // a new trial that starts on the target just collected: the ball is in its
+  // corridor already, so the path goes back to the target, not out by its
+  // exit first (which only began a tug of war with a player heading for the
+  // target it sees, docs/game-rules.md)
+  if (s.via_stage == 2 && current_target(p, s) == s.exit_of) {
+    s.via_stage = 1;
+    s.exit_of = -1;
+  }
 }
 
 void original_rules(const RulesParams& p, RulesState& s, const physics::Board& board, double t_s,

@@ -74,6 +74,10 @@ json player_params_json(const player::PlayerParams& p) {
           {"handover_radius_u", p.handover_radius_u},
           {"relax_patience_s", p.relax_patience_s},
           {"shortcut_probability", p.shortcut_probability},
+          {"corner_cut_u", p.corner_cut_u},
+          {"glance_s", p.glance_s},
+          {"trust_learning", p.trust_learning},
+          {"fight_patience_s", p.fight_patience_s},
           {"play_seed", p.play_seed}};
 }
 

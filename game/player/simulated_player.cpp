@@ -425,7 +425,9 @@ namespace {
 bool going_my_way(const Percept& s) noexcept {
   const Eigen::Vector2d to_aim = s.aim_u - s.ball_u;
   const double distance = to_aim.norm();
-  if (distance < kArrived_u) return true;
+  // at the aim: arrived if near the target; a point of the route under a
+  // ball far from the target is a route that stalled
+  if (distance < kArrived_u) return (s.target_u - s.ball_u).norm() < kStuckDistance_u;
   const Eigen::Vector2d dir = to_aim / distance;
   const double along = s.ball_velocity_u_per_s.dot(dir);
   const double sideways = (s.ball_velocity_u_per_s - along * dir).norm();
@@ -526,11 +528,15 @@ Eigen::Vector2d SimulatedPlayer::avoidance_N(const Percept& s) noexcept {
 }
 
 Eigen::Vector2d SimulatedPlayer::detour_N(const Percept& s) noexcept {
-  const Eigen::Vector2d to_aim = s.aim_u - s.ball_u;
+  // a routed player knows its way round the cylinders and needs no detour,
+  // unless the route's aim lies under a ball far from the target (stalled)
+  const bool stalled = planner_.planned() && (s.aim_u - s.ball_u).norm() < kArrived_u &&
+                       (s.target_u - s.ball_u).norm() > kStuckDistance_u;
+  const Eigen::Vector2d to_aim = (stalled ? s.target_u : s.aim_u) - s.ball_u;
   const bool far = to_aim.norm() > kStuckDistance_u;
   const bool slow = s.ball_velocity_u_per_s.norm() < kStuckSpeed_u_per_s;
-  // a routed player knows its way round the cylinders and needs no detour
-  const bool lost = far && slow && state_.mode != PlayMode::kRelax && !planner_.planned();
+  const bool lost =
+      far && slow && state_.mode != PlayMode::kRelax && (!planner_.planned() || stalled);
   state_.stuck_ticks = lost ? state_.stuck_ticks + 1 : 0;
   if (state_.stuck_ticks > kStuckTicks && state_.detour_ticks == 0) {
     state_.detour_ticks = kDetourTicks;

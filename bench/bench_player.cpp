@@ -1,9 +1,9 @@
 // Per-tick cost of the simulated player (observe + read_position_u +
 // write_force_N) against the servo step of the same tick, measured in one
 // run for a ratio. One benchmark iteration is one servo tick of a game under
-// RE with the expert persona: the modified game (pits, via points, role
-// strategy, noise) or the original (the route round the cylinders). Method and figures:
-// docs/performance.md, "Simulated player".
+// RE with the expert persona: the modified game (pits, its own route to the
+// corridors' mouths, role strategy, noise) or the original (the route round
+// the cylinders). Method and figures: docs/performance.md, "Simulated player".
 
 #include <cstdint>
 
@@ -20,7 +20,7 @@ namespace {
 
 using namespace hb::game::app;
 
-// Arg 0: the modified game (pits, via points); 1: the original game, whose
+// Arg 0: the modified game (pits, corridors); 1: the original game, whose
 // cylinders the player routes round (the route re-planned at each target)
 RunSetup game_under_re(const benchmark::State& bench) {
   RunChoices c;

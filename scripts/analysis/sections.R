@@ -39,6 +39,22 @@ left_out_warnings <- function(results, what) {
   out
 }
 
+# subjects that the study's manifest names but that have no row in
+# trials.csv (no block of theirs finished a trial): in no test, and said so
+subjects_without_rows <- function(input, study) {
+  f <- file.path(input, "manifest.json")
+  if (!dir.exists(input) || !file.exists(f)) return(character(0))
+  m <- tryCatch(jsonlite::fromJSON(f, simplifyVector = FALSE),
+                error = function(e) fail_input(f, 0, "", "not a study's manifest (JSON)"))
+  named <- vapply(m$participants, function(p) as.character(p$subject), "")
+  missing <- setdiff(named, as.character(unique(study$long$subject)))
+  if (length(missing) == 0) return(character(0))
+  line <- sprintf("%d subject(s) of the study's manifest have no trial in trials.csv and are in no test: %s",
+                  length(missing), paste(missing, collapse = ", "))
+  message("hapticboard: warning: ", line)
+  line
+}
+
 rule_name <- function(rule) if (rule) "with the outlier rule" else "without the outlier rule"
 
 group_test_blocks <- function(g, results, study, rule) {
@@ -121,7 +137,7 @@ build_report <- function(study, responses, o, path, tmp) {
   rule <- o$outliers
   main <- analyse_all(study, rule)
   other <- analyse_all(study, !rule)
-  warnings <- left_out_warnings(main, "measure")
+  warnings <- c(subjects_without_rows(o$input, study), left_out_warnings(main, "measure"))
   n_subjects <- length(unique(study$long$subject))
   blocks <- c(list(block_heading("Analysis report", 1)), input_blocks(study, path, rule, n_subjects))
   left <- if (length(warnings) == 0) "No subject was left out: every subject has every condition in every measure." else

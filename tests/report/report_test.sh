@@ -172,6 +172,26 @@ case_missing_condition() {
   grep -q '^value_u,TRUE,7,' "$out/tables/anova.csv" || fail "the ANOVA is not on 7 subjects"
 }
 
+# a subject of the manifest with no row in trials.csv (every block of theirs
+# failed) is named as left out, not passed over
+case_subject_without_rows() {
+  local dir copy="$work/study_gap" out="$work/report_gap" err="$work/gap.err"
+  dir=$(study exp2 6)
+  rm -rf "$copy" "$out"
+  mkdir -p "$copy"
+  cp "$dir/manifest.json" "$copy/"
+  awk -F, 'NR == 1 || $1 != 3' "$dir/trials.csv" >"$copy/trials.csv"
+  "$bin" report "$copy" --out "$out" 2>"$err"
+  grep -q "warning: 1 subject(s) of the study's manifest have no trial in trials.csv .*: 3$" "$err" ||
+    fail "no warning naming subject 3: $(cat "$err")"
+  grep -q "1 subject(s) of the study's manifest have no trial" "$out/report.md" ||
+    fail "report.md does not say subject 3 is missing"
+  grep -q '^completion_time_s,TRUE,5,' "$out/tables/anova.csv" || fail "the ANOVA is not on 5 subjects"
+  # the whole study: nobody is missing
+  "$bin" report "$dir" --out "$out.whole" 2>"$err"
+  grep -q 'No subject was left out' "$out.whole/report.md" || fail "the whole study has a subject left out"
+}
+
 # one bad input: exit 2, one line on stderr matching `pattern`, no output
 expect_bad() {
   local pattern=$1 out=$2

@@ -12,8 +12,9 @@ void init_game_view(const ModelParams& m, const RulesParams& rules,
   v.board_half_depth_u = m.board.depth_u / 2.0;
   v.ball_radius_u = m.board.ball_radius_u;
   v.countdown_game = rules.version == GameVersion::kModified;
-  // the icons are drawn under VHC alone (thesis L494-503, scene_builder.h)
-  v.icons_visible = condition.condition == GuidanceCondition::kVisuoHapticCues;
+  // the icons are drawn where the cues are, under VHC alone (thesis
+  // L494-503): the same rule as the picture's (render_command.cpp)
+  v.icons_visible = condition_has_cues(condition.condition);
   // experiment II explained the mechanism to the players (L535); experiment I did not (L336)
   v.roles_explained = rules.version == GameVersion::kModified;
   v.obstacle_count = static_cast<int>(solid_obstacles(rules.targets, v.obstacles));

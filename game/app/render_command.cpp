@@ -141,7 +141,8 @@ std::size_t draw(const std::vector<FrameState>& states, const RecordedRun& recor
 SceneContext scene_context(const RunSetup& setup, bool overlay) {
   SceneContext c;
   c.level = setup.level;
-  c.show_role_icons = setup.params.condition.condition == GuidanceCondition::kVisuoHapticCues;
+  // the same rule as the player's view (game/view_builder.cpp)
+  c.show_role_icons = condition_has_cues(setup.params.condition.condition);
   c.overlay = overlay;
   c.picture = setup.params.model.picture;
   return c;

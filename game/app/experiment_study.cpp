@@ -64,8 +64,12 @@ TrialSelection parse_trial_selection(const std::string& text, const char* option
 }
 
 std::uint64_t subject_seed(std::uint64_t study_seed, int subject) {
-  std::uint64_t state =
-      study_seed ^ (std::uint64_t{0x7375626a65637400} + static_cast<std::uint64_t>(subject));
+  // the study's seed is mixed before the subject is added: with the seed
+  // XORed into constant + subject, study seeds 1 and 2 shared subjects
+  // (seed 2's subject 6 was seed 1's subject 5)
+  std::uint64_t mixed = study_seed;
+  std::uint64_t state = haptics::splitmix64_next(mixed) + std::uint64_t{0x7375626a65637400} +
+                        static_cast<std::uint64_t>(subject);
   return haptics::splitmix64_next(state);
 }
 

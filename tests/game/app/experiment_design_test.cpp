@@ -4,9 +4,12 @@
 #include "game/app/experiment_design.h"
 
 #include <map>
+#include <set>
 #include <string>
 
 #include <gtest/gtest.h>
+
+#include "game/app/experiment_study.h"
 
 namespace hb::game::app {
 namespace {
@@ -94,6 +97,16 @@ TEST(ExperimentDesign, ParsesItsNames) {
   EXPECT_EQ(parse_design("exp1"), Design::kExp1);
   EXPECT_EQ(parse_design("exp2"), Design::kExp2);
   EXPECT_FALSE(parse_design("exp3").has_value());
+}
+
+TEST(ExperimentDesign, StudiesOfOtherSeedsShareNoSubject) {
+  // with the study's seed XORed into constant + subject, seed 2's subject 6
+  // was seed 1's subject 5
+  std::set<std::uint64_t> seeds;
+  for (std::uint64_t study = 0; study < 64; ++study) {
+    for (int subject = 1; subject <= 100; ++subject) seeds.insert(subject_seed(study, subject));
+  }
+  EXPECT_EQ(seeds.size(), 6400u);
 }
 
 }  // namespace

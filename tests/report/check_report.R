@@ -48,10 +48,14 @@ direct_anova <- function(cells, levels) {
   cells$condition <- factor(cells$condition, levels = levels)
   fit <- suppressMessages(aov_ez("subject", "value", cells, within = "condition"))
   s <- suppressWarnings(summary(fit))
-  violated <- s$sphericity.tests[1, "p-value"] < 0.05
+  # a measure without spread (every cell equal, as the fault counts of a
+  # small study after the outlier rule) has no Mauchly test
+  sph <- s$sphericity.tests
+  has_test <- !is.null(sph) && length(sph) > 0 && nrow(sph) > 0
+  violated <- has_test && !is.na(sph[1, "p-value"]) && sph[1, "p-value"] < 0.05
   a <- suppressWarnings(anova(fit, es = "pes", correction = if (violated) "HF" else "none"))
   pw <- as.data.frame(summary(pairs(emmeans(fit, ~condition), adjust = "bonferroni")))
-  list(a = a, pw = pw, w = s$sphericity.tests[1, "Test statistic"])
+  list(a = a, pw = pw, w = if (has_test) sph[1, "Test statistic"] else NA_real_)
 }
 
 check_anova <- function() {

@@ -21,8 +21,6 @@ namespace {
 
 using nlohmann::json;
 
-// the room a reachable cylinder's way must leave beside the others (u)
-constexpr double kSqueeze_u = 0.1;
 // draws of one cylinder before a set counts as jammed, and sets drawn
 // before the level is rejected
 constexpr int kPlacementAttempts = 2000;
@@ -30,6 +28,7 @@ constexpr int kSetAttempts = 500;
 
 // every solid cylinder of a level is one obstacle of the player's view
 static_assert(kMaxTargets <= player::kViewMaxObstacles);
+static_assert(kMaxTargets <= player::kViewMaxCylinders);
 
 std::string describe(double v) {
   std::ostringstream s;
@@ -85,19 +84,32 @@ void read_cylinders(const JsonInput& in, const json& list, Level& level) {
   }
 }
 
-// whether the ball can roll from its start to touch each solid cylinder,
-// squeezing by the others with a hair (0.1 u) to spare (a sensor cylinder of
-// the modified game is no obstacle)
-bool all_reachable(const Level& level) {
+// the index among all cylinders of the n-th solid one (solid_obstacles' order)
+int nth_solid(const std::vector<physics::Cylinder>& cylinders, std::size_t n) {
+  for (std::size_t i = 0; i < cylinders.size(); ++i) {
+    if (!cylinders[i].sensor && n-- == 0) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+// the first solid cylinder (its index among the level's cylinders) that the
+// ball cannot roll from its start to touch, or -1. The way may pass the others
+// with the room the route planner keeps when there is no roomier way
+// (kSqueezeClearance_u): a layout the check let through with less (it allowed
+// 0.1 u) left a target the planner had no route to, and a ball pushed
+// straight at it wedged in a gap narrower than itself (docs/levels.md). A
+// sensor cylinder of the modified game is no obstacle.
+int first_unreachable(const Level& level) {
   std::array<player::ViewObstacle, player::kViewMaxObstacles> solid{};
   const std::size_t n = solid_obstacles(level.cylinders, solid);
   haptics::PathPlanner planner;
   for (std::size_t goal = 0; goal < n; ++goal) {
     planner.plan({Eigen::Vector2d(level.width_u / 2.0, level.depth_u / 2.0), level.ball_radius_u,
-                  std::span(solid.data(), n), static_cast<int>(goal), kSqueeze_u});
-    if (!planner.reachable(level.ball_start_u)) return false;
+                  std::span(solid.data(), n), static_cast<int>(goal),
+                  haptics::kSqueezeClearance_u});
+    if (!planner.reachable(level.ball_start_u)) return nth_solid(level.cylinders, goal);
   }
-  return true;
+  return -1;
 }
 
 // the nearest distance from p to the polygon's edges
@@ -187,7 +199,7 @@ void draw_cylinders(const JsonInput& in, const json& spec, Level& level, std::ui
   // a set that jams, or has a cylinder walled in by the others and the
   // walls, is drawn again: every target of a game must be reachable
   for (int set = 0; set < kSetAttempts; ++set) {
-    if (draw_set(place, rng, level) && all_reachable(level)) return;
+    if (draw_set(place, rng, level) && first_unreachable(level) < 0) return;
     level.cylinders.clear();
   }
   in.fail_at(rc, "cannot place " + std::to_string(count) +
@@ -425,6 +437,17 @@ void check_targets(const JsonInput& in, const Level& level) {
     check_order(in, level.orders[i], "order.trials[" + std::to_string(i) + "]", n);
 }
 
+// a level that lists its cylinders: each solid one the ball can reach
+void check_reachable(const JsonInput& in, const Level& level) {
+  const int i = first_unreachable(level);
+  if (i < 0) return;
+  in.fail_at("cylinders[" + std::to_string(i) + "]",
+             "the ball cannot roll from its start to it: the other cylinders and the board's "
+             "edges wall it in, or leave only gaps narrower than the ball plus " +
+                 describe(haptics::kSqueezeClearance_u) + " u each side (" +
+                 describe(2.0 * (level.ball_radius_u + haptics::kSqueezeClearance_u)) + " u)");
+}
+
 void derive_pit_points(Level& level) {
   for (Pit& pit : level.pits) {
     const std::size_t n = pit.polygon_u.size(), e = static_cast<std::size_t>(pit.entrance_edge);
@@ -472,6 +495,7 @@ Level parse_level(const std::string& text, const std::string& path, std::uint64_
   if (root.contains("order")) read_order(in, root["order"], level);
   check_geometry(in, level, root.contains("random_cylinders"));
   check_targets(in, level);
+  if (root.contains("cylinders")) check_reachable(in, level);
   derive_pit_points(level);
   return level;
 }

@@ -18,6 +18,12 @@ void init_game_view(const ModelParams& m, const RulesParams& rules,
   // experiment II explained the mechanism to the players (L535); experiment I did not (L336)
   v.roles_explained = rules.version == GameVersion::kModified;
   v.obstacle_count = static_cast<int>(solid_obstacles(rules.targets, v.obstacles));
+  v.cylinder_count =
+      std::min<int>(static_cast<int>(rules.targets.size()), player::kViewMaxCylinders);
+  for (int i = 0; i < v.cylinder_count; ++i) {
+    v.cylinders_u[static_cast<std::size_t>(i)] =
+        rules.targets[static_cast<std::size_t>(i)].centre_u;
+  }
   // and within the view's pits (kMaxPits)
   v.pit_count = std::min<int>(static_cast<int>(rules.pits.size()), player::kViewMaxPits);
   for (int i = 0; i < v.pit_count; ++i) {

@@ -102,8 +102,9 @@ void PathPlanner::spread_from(int tail) noexcept {
   }
 }
 
-// the cell itself when it has a route, else the nearest one that has
-int PathPlanner::nearest_routed(int cell) const noexcept {
+// the cell itself when it has a route, else the nearest one that has (and,
+// given seen_from, that a ball there can roll to in a straight line)
+int PathPlanner::nearest_routed(int cell, const Eigen::Vector2d* seen_from) const noexcept {
   if (distance_[static_cast<std::size_t>(cell)] >= 0) return cell;
   const int i0 = cell % kPlanCells, j0 = cell / kPlanCells;
   int best = -1, best_d2 = 0;
@@ -112,10 +113,10 @@ int PathPlanner::nearest_routed(int cell) const noexcept {
       for (int i = std::max(0, i0 - r); i <= std::min(kPlanCells - 1, i0 + r); ++i) {
         const int c = j * kPlanCells + i;
         const int d2 = (i - i0) * (i - i0) + (j - j0) * (j - j0);
-        if (distance_[static_cast<std::size_t>(c)] >= 0 && (best < 0 || d2 < best_d2)) {
-          best = c;
-          best_d2 = d2;
-        }
+        if (distance_[static_cast<std::size_t>(c)] < 0 || (best >= 0 && d2 >= best_d2)) continue;
+        if (seen_from != nullptr && !clear_line(*seen_from, centre_of(c))) continue;
+        best = c;
+        best_d2 = d2;
       }
     }
   }
@@ -148,31 +149,48 @@ void PathPlanner::plan_from(PlanInput input, const Eigen::Vector2d& from) noexce
 
 // a ball leaning on a cylinder counts as where the nearest free cell is
 bool PathPlanner::reachable(const Eigen::Vector2d& p) const noexcept {
-  return planned() && nearest_routed(cell_of(p)) >= 0;
+  return planned() && nearest_routed(cell_of(p), nullptr) >= 0;
 }
 
 Eigen::Vector2d PathPlanner::aim(const Eigen::Vector2d& p, double lookahead_u) noexcept {
   if (!planned()) return p;
   const int cell = cell_of(p);
-  if (cell != aimed_cell_) {
+  // again in a new cell, or where a push within the cell has put a cylinder
+  // between the ball and an aim it saw (it would press into the cylinder and
+  // stay in this cell for good)
+  if (cell != aimed_cell_ || (aimed_seen_ && !clear_line(p, aimed_u_))) {
     aimed_u_ = aim_from(p, lookahead_u);
     aimed_cell_ = cell;
+    aimed_seen_ = clear_line(p, aimed_u_);
   }
   return aimed_u_;
+}
+
+// the cell the route is taken up from: a ball off the route (leaning on a
+// cylinder, or wedged between two) goes to the nearest routed cell it can
+// roll to straight, back out of the gap rather than through it; only when it
+// sees none, to the nearest routed cell at all
+int PathPlanner::entry_cell(const Eigen::Vector2d& p) const noexcept {
+  const int under = cell_of(p);
+  const int seen = nearest_routed(under, &p);
+  return seen >= 0 ? seen : nearest_routed(under, nullptr);
 }
 
 Eigen::Vector2d PathPlanner::aim_from(const Eigen::Vector2d& p, double lookahead_u) const noexcept {
   const Eigen::Vector2d target = obstacles_[static_cast<std::size_t>(goal_)].centre_u;
   if (clear_line(p, target)) return target;
-  int c = nearest_routed(cell_of(p));
+  int c = entry_cell(p);
   if (c < 0) return target;  // walled in: push for it all the same
-  Eigen::Vector2d best = centre_of(c);
+  // never the cell under the ball: the aim leads on, at least to the next
+  // cell down the route when no farther one is in sight
+  int best = c != cell_of(p) ? c : downhill(c);
+  if (best < 0) return target;  // on the target's rim
   double along_u = 0.0;
   for (int n = downhill(c); n >= 0 && along_u < lookahead_u; c = n, n = downhill(c)) {
     along_u += (centre_of(n) - centre_of(c)).norm();
-    if (clear_line(p, centre_of(n))) best = centre_of(n);
+    if (clear_line(p, centre_of(n))) best = n;
   }
-  return best;
+  return centre_of(best);
 }
 
 }  // namespace hb::haptics

@@ -54,8 +54,11 @@ class PathPlanner {
   // whether a ball at p can roll to the target without passing a cylinder
   bool reachable(const Eigen::Vector2d& p) const noexcept;
   // the point to steer for from p: the target when it is in plain sight, else
-  // the farthest route point within lookahead_u visible from p; kept while p
-  // stays in the same grid cell (the per-tick cost is then a lookup)
+  // the farthest route point within lookahead_u visible from p, else the next
+  // one down the route, never the cell under the ball; a ball off the route
+  // takes it up at the nearest routed cell it can roll to straight. Kept while
+  // p stays in the same grid cell while it still sees it (the per-tick cost is
+  // then one straight-line check)
   Eigen::Vector2d aim(const Eigen::Vector2d& p, double lookahead_u) noexcept;
 
  private:
@@ -64,7 +67,8 @@ class PathPlanner {
   Eigen::Vector2d centre_of(int cell) const noexcept;
   bool blocked_at(const Eigen::Vector2d& p, double extra_u) const noexcept;
   bool clear_line(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const noexcept;
-  int nearest_routed(int cell) const noexcept;
+  int nearest_routed(int cell, const Eigen::Vector2d* seen_from) const noexcept;
+  int entry_cell(const Eigen::Vector2d& p) const noexcept;
   int downhill(int cell) const noexcept;
   void spread_from(int queued) noexcept;
 
@@ -81,6 +85,7 @@ class PathPlanner {
   std::array<std::int16_t, kCount> queue_{};
   int aimed_cell_ = -1;
   Eigen::Vector2d aimed_u_{0.0, 0.0};
+  bool aimed_seen_ = false;  // whether the ball saw the aim when it was chosen
 };
 
 }  // namespace hb::haptics

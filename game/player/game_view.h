@@ -17,6 +17,7 @@ namespace hb::game::player {
 inline constexpr int kViewMaxPits = 16;
 inline constexpr int kViewMaxPitCorners = 4;
 inline constexpr int kViewMaxObstacles = haptics::kPlanMaxObstacles;
+inline constexpr int kViewMaxCylinders = 16;
 
 // a solid cylinder the ball bumps into (the original game's cylinders)
 using ViewObstacle = haptics::Obstacle;
@@ -63,6 +64,10 @@ struct GameView {
   int in_pit = -1;
   int pit_count = 0;
   std::array<ViewPit, kViewMaxPits> pits{};
+  // the centre of every cylinder drawn (the targets of both games, whether
+  // solid or not; the level loader keeps their number within the view's)
+  int cylinder_count = 0;
+  std::array<Eigen::Vector2d, kViewMaxCylinders> cylinders_u{};
   // every solid cylinder, the current target among them
   int obstacle_count = 0;
   std::array<ViewObstacle, kViewMaxObstacles> obstacles{};

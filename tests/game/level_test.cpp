@@ -59,21 +59,53 @@ TEST(Level, RandomCylindersKeepTheirSpacingAndFollowTheSeed) {
   EXPECT_NE(a.cylinders[0].centre_u, c.cylinders[0].centre_u);
 }
 
-TEST(Level, RandomLayoutsLeaveEveryCylinderReachable) {
-  // the ball (radius 4) must be able to touch every target from the start;
-  // a draw that walls one in between cylinders and walls is drawn again
-  for (std::uint64_t seed = 1; seed <= 50; ++seed) {
+// whether a ball at the start of `level` can touch every cylinder, passing
+// the others with `clearance_u` of room (the route planner's check)
+bool every_cylinder_reachable(const Level& level, double clearance_u) {
+  std::vector<player::ViewObstacle> solid;
+  for (const physics::Cylinder& c : level.cylinders) solid.push_back({c.centre_u, c.radius_u});
+  for (int goal = 0; goal < static_cast<int>(solid.size()); ++goal) {
+    haptics::PathPlanner planner;
+    planner.plan({Eigen::Vector2d(level.width_u / 2.0, level.depth_u / 2.0), level.ball_radius_u,
+                  std::span(solid.data(), solid.size()), goal, clearance_u});
+    if (!planner.reachable(level.ball_start_u)) return false;
+  }
+  return true;
+}
+
+TEST(Level, RandomLayoutsLeaveEveryCylinderReachableByTheRoute) {
+  // the ball (radius 4) must be able to touch every target from the start
+  // with the room the route planner keeps where there is no roomier way; a
+  // draw that walls one in, or leaves it only a gap the planner will not
+  // take, is drawn again. 14216512714485006984 is exp1's subject 8 (study
+  // seed 1), whose target 6 the ball once reached only through 0.1 u of room
+  std::vector<std::uint64_t> seeds{14216512714485006984ull};
+  for (std::uint64_t seed = 1; seed <= 200; ++seed) seeds.push_back(seed);
+  for (const std::uint64_t seed : seeds) {
     const Level level = load_level(default_level_path(GameVersion::kOriginal), seed);
     ASSERT_EQ(level.cylinders.size(), 8u);
-    std::vector<player::ViewObstacle> solid;
-    for (const physics::Cylinder& c : level.cylinders) solid.push_back({c.centre_u, c.radius_u});
-    for (int goal = 0; goal < 8; ++goal) {
-      haptics::PathPlanner planner;
-      planner.plan({Eigen::Vector2d(level.width_u / 2.0, level.depth_u / 2.0), level.ball_radius_u,
-                    std::span(solid.data(), solid.size()), goal, 0.0});
-      EXPECT_TRUE(planner.reachable(level.ball_start_u)) << "seed " << seed << " target " << goal;
-    }
+    EXPECT_TRUE(every_cylinder_reachable(level, haptics::kSqueezeClearance_u)) << "seed " << seed;
   }
+}
+
+TEST(Level, ListedTargetReachableOnlyThroughANarrowGapIsRefused) {
+  // target 0 in the corner behind cylinders 1 and 2 and the walls; the ways
+  // in, beside cylinder 2, are 8.2 and 8.35 u wide: the 8 u ball fits, the
+  // route planner's 0.2 u each side does not
+  const std::string text = R"({"game": "original", "board": {"width_u": 40, "depth_u": 40},
+    "ball": {"radius_u": 4},
+    "cylinders": [{"centre_u": [15, 15]}, {"centre_u": [15, 5]}, {"centre_u": [3.79, 9.81]},
+                  {"centre_u": [5, 15]}]})";
+  // not walled in: the ball fits through both ways in
+  const Eigen::Vector2d c2{3.79, 9.81};
+  EXPECT_GT((c2 - Eigen::Vector2d(15, 5)).norm() - 4.0, 8.0);
+  EXPECT_GT((c2 - Eigen::Vector2d(15, 15)).norm() - 4.0, 8.0);
+  const InputError e = error_of(text);
+  EXPECT_EQ(e.field(), "cylinders[0]");
+  EXPECT_NE(std::string(e.what()).find("l.json"), std::string::npos) << e.what();
+  EXPECT_NE(std::string(e.what()).find("gaps narrower than the ball plus 0.2 u each side (8.4 u)"),
+            std::string::npos)
+      << e.what();
 }
 
 TEST(Level, EveryOriginalSeedGivesAValidLayout) {

@@ -1,8 +1,12 @@
 #include "haptics/path_planner.h"
 
+#include <cmath>
+#include <numbers>
 #include <vector>
 
 #include <gtest/gtest.h>
+
+#include "haptics/segment.h"
 
 namespace hb::haptics {
 namespace {
@@ -85,6 +89,83 @@ TEST(PathPlanner, FindsTheWayOutOfAPocket) {
   const Roll roll = roll_to_target(planner, obstacles, 3, ball);
   EXPECT_GT(roll.steps, 0);
   EXPECT_GT(roll.closest_other_u, 0.2);  // never touched a cylinder on the way
+}
+
+// a random original layout (seed 4) with narrow gaps: cylinders 1 and 5
+// leave 8.66 u, 4 and 5 7.90 u, so the pocket right of 5 opens only between
+// 1 and 5, and the grid at kSqueezeClearance_u has no cell in that gap
+const std::vector<Obstacle> kSeed4{{{-8.717, 7.363}, 2.0},  {{14.912, -8.191}, 2.0},
+                                   {{3.580, -13.682}, 2.0}, {{-11.676, -4.078}, 2.0},
+                                   {{14.330, 13.243}, 2.0}, {{8.622, 2.801}, 2.0},
+                                   {{0.662, 14.420}, 2.0},  {{-7.928, -14.752}, 2.0}};
+
+// whether a ball rolled straight from p to aim touches a cylinder other than
+// the goal, or comes nearer one it already leans on
+bool rolls_into_a_cylinder(const std::vector<Obstacle>& obstacles, int goal,
+                           const Eigen::Vector2d& p, const Eigen::Vector2d& aim) {
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    if (static_cast<int>(i) == goal) continue;
+    const Obstacle& o = obstacles[i];
+    const double contact = std::min(o.radius_u + kBallRadius_u, (p - o.centre_u).norm());
+    if (segment_distance(p, aim, o.centre_u) < contact - 1e-6) return true;
+  }
+  return false;
+}
+
+TEST(PathPlanner, TakesABallInAPocketOutByAWayItCanRollStraight) {
+  // the ball leans on cylinder 5 inside the pocket; the nearest routed cell
+  // lies past cylinder 1, where a straight roll presses the ball into 5 and
+  // it stays (a stalled route); a routed cell it can roll to leads it out
+  PlanInput in = input(kSeed4, 0);
+  in.clearance_u = kSqueezeClearance_u;
+  PathPlanner planner;
+  planner.plan(in);
+  const Eigen::Vector2d ball{12.782, -1.523};
+  ASSERT_TRUE(planner.reachable(ball));
+  const Eigen::Vector2d aim = planner.aim(ball, 16.0);
+  EXPECT_FALSE(rolls_into_a_cylinder(kSeed4, 0, ball, aim)) << aim.transpose();
+  EXPECT_GT((aim - ball).norm(), 1.0);
+}
+
+TEST(PathPlanner, ChoosesAgainWhenAPushWithinTheCellHidesTheAim) {
+  // the aim chosen where the ball entered its cell; a push within the same
+  // cell puts cylinder 1 between the ball and that aim
+  PlanInput in = input(kSeed4, 0);
+  in.clearance_u = kSqueezeClearance_u;
+  PathPlanner planner;
+  planner.plan(in);
+  const Eigen::Vector2d entered{13.4193, -2.0704}, pushed{13.4904, -2.3618};
+  const Eigen::Vector2d first = planner.aim(entered, 16.0);
+  ASSERT_FALSE(rolls_into_a_cylinder(kSeed4, 0, entered, first));
+  ASSERT_TRUE(rolls_into_a_cylinder(kSeed4, 0, pushed, first));
+  EXPECT_FALSE(rolls_into_a_cylinder(kSeed4, 0, pushed, planner.aim(pushed, 16.0)));
+}
+
+TEST(PathPlanner, NeverAimsAtTheCellUnderABallFarFromTheTarget) {
+  // balls leaning on every cylinder or up to 1.5 u off it, at both rooms:
+  // the aim leads on, at least one cell down the route
+  const double cell_u = 2.0 * (kHalf.x() - kBallRadius_u) / kPlanCells;
+  for (const double clearance : {1.5, kSqueezeClearance_u}) {
+    for (int goal = 0; goal < static_cast<int>(kSeed4.size()); ++goal) {
+      PlanInput in = input(kSeed4, goal);
+      in.clearance_u = clearance;
+      PathPlanner planner;
+      planner.plan(in);
+      const Eigen::Vector2d target = kSeed4[static_cast<std::size_t>(goal)].centre_u;
+      for (const Obstacle& o : kSeed4) {
+        for (double off = 0.0; off <= 1.5; off += 0.25) {
+          for (double a = 0.0; a < 2.0 * std::numbers::pi; a += 0.01) {
+            const Eigen::Vector2d ball = o.centre_u + (o.radius_u + kBallRadius_u + off) *
+                                                          Eigen::Vector2d(std::cos(a), std::sin(a));
+            if (ball.cwiseAbs().maxCoeff() > kHalf.x() - kBallRadius_u) continue;
+            if ((ball - target).norm() < 8.0 || !planner.reachable(ball)) continue;
+            const Eigen::Vector2d aim = planner.aim(ball, 16.0);
+            EXPECT_GT((aim - ball).norm(), 0.5 * cell_u) << goal << " " << ball.transpose();
+          }
+        }
+      }
+    }
+  }
 }
 
 TEST(PathPlanner, KnowsAWalledInTargetIsOutOfReach) {

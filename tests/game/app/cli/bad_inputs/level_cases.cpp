@@ -134,6 +134,12 @@ std::vector<BadCase> level_cases() {
       level("order_first_beyond_int", modified("\"order\": {\"first\": [1e20]}"),
             {"order.first[0]"}),
       level("order_trials_empty", modified("\"order\": {\"trials\": []}"), {"order.trials"}),
+      // the target behind cylinders whose gaps fit the ball but not the route
+      level("target_behind_narrow_gap",
+            "{\"game\": \"original\", \"board\": {\"width_u\": 40, \"depth_u\": 40},\n"
+            " \"ball\": {\"radius_u\": 4},\n \"cylinders\": [{\"centre_u\": [15, 15]}, "
+            "{\"centre_u\": [15, 5]},\n {\"centre_u\": [3.79, 9.81]}, {\"centre_u\": [5, 15]}]}\n",
+            {"cylinders[0]", "gaps narrower than the ball"}),
       level("random_count_huge", original("\"count\": 1e20"), {"random_cylinders.count"}),
       level("random_count_fraction", original("\"count\": 2.5"), {"random_cylinders.count"}),
       level("random_count_seventeen", original("\"count\": 17"),

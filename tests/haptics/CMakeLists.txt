@@ -8,3 +8,6 @@ hb_add_test(udp_device_test SOURCES udp_device_test.cpp LIBS hb_haptics LABELS t
 # the VHC cues (docs/roles.md); the role exchange with the thesis's tables is in tests/game
 hb_add_test(cues_test SOURCES cues_test.cpp LIBS hb_haptics LABELS roles)
 hb_add_test(path_planner_test SOURCES path_planner_test.cpp LIBS hb_haptics LABELS player)
+# the arm of a simulated person at the device (docs/simulated-player.md "The arm")
+hb_add_test(arm_model_test SOURCES arm_model_test.cpp LIBS hb_haptics LABELS player)
+hb_add_test(negotiation_habits_test SOURCES negotiation_habits_test.cpp LIBS hb_haptics LABELS player)

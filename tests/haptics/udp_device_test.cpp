@@ -273,8 +273,10 @@ TEST(UdpDevice, PositionsArriveMappedAndForcesComeBackWithTheirSequenceAndTick) 
   TestClient client(device.port());
   RealtimeLoop servo(servo_params());
   std::atomic<std::int64_t> servo_tick{-1};
+  std::atomic<std::uint64_t> sequence_read{0};
   servo.start([&](std::int64_t tick) {
     device.write_force_N(spring_force(device.read_position_u(tick)));
+    sequence_read.store(device.last_sequence_read(), std::memory_order_relaxed);
     servo_tick.store(tick, std::memory_order_relaxed);
     return true;
   });
@@ -289,6 +291,9 @@ TEST(UdpDevice, PositionsArriveMappedAndForcesComeBackWithTheirSequenceAndTick) 
     client.send_position(seq, mm);
     const std::optional<pr::ForcePacket> f = client.receive();
     ASSERT_TRUE(f) << "no reply to " << seq;
+    // how soon the servo thread first runs is the scheduler's: every reply
+    // after the servo read the first position carries a force
+    if (seq == 1) ASSERT_TRUE(eventually([&] { return sequence_read.load() >= 1; }));
     if (f->flags != 0) continue;  // the servo had not written yet
     ASSERT_TRUE(sent.count(f->sequence_echo)) << f->sequence_echo;
     ASSERT_LE(f->sequence_echo, seq);
@@ -307,7 +312,7 @@ TEST(UdpDevice, PositionsArriveMappedAndForcesComeBackWithTheirSequenceAndTick) 
     wait_until_ns(monotonic_now_ns() + kMs, 0);
   }
   servo.stop();
-  EXPECT_GT(matched, 200);
+  EXPECT_GE(matched, 299);
   const UdpDeviceCounters c = device.counters();
   EXPECT_EQ(c.received, 300u);
   EXPECT_EQ(c.sent, 300u);
@@ -397,6 +402,7 @@ TEST(UdpDevice, ForcesStayThoseOfGoodPositionsWhileBadDatagramsArriveBetweenThem
   // the largest |HIP| the servo ever read, in 1e-9 u; the circle's radius is 32 u
   std::atomic<std::int64_t> max_read_nu{0};
   std::atomic<bool> read_non_finite{false};
+  std::atomic<std::uint64_t> sequence_read{0};
   servo.start([&](std::int64_t tick) {
     const Eigen::Vector2d hip_u = device.read_position_u(tick);
     if (!hip_u.allFinite()) read_non_finite.store(true, std::memory_order_relaxed);
@@ -405,6 +411,7 @@ TEST(UdpDevice, ForcesStayThoseOfGoodPositionsWhileBadDatagramsArriveBetweenThem
       max_read_nu.store(nu, std::memory_order_relaxed);
     }
     device.write_force_N(spring_force(hip_u));
+    sequence_read.store(device.last_sequence_read(), std::memory_order_relaxed);
     return true;
   });
   std::map<std::uint64_t, Eigen::Vector3d> good;
@@ -440,6 +447,8 @@ TEST(UdpDevice, ForcesStayThoseOfGoodPositionsWhileBadDatagramsArriveBetweenThem
     const std::optional<pr::ForcePacket> f = client.receive();
     ASSERT_TRUE(f) << "no reply to " << seq;
     ASSERT_TRUE(std::isfinite(f->fx_N) && std::isfinite(f->fz_N)) << seq;
+    // the first good position is number 2; see the test above
+    if (i == 0) ASSERT_TRUE(eventually([&] { return sequence_read.load() >= 2; }));
     if (f->flags != 0) continue;  // the servo had not written yet
     // every force is the spring of a good position, never of a dropped one
     ASSERT_TRUE(good.count(f->sequence_echo)) << f->sequence_echo;
@@ -451,7 +460,7 @@ TEST(UdpDevice, ForcesStayThoseOfGoodPositionsWhileBadDatagramsArriveBetweenThem
     wait_until_ns(monotonic_now_ns() + kMs, 0);
   }
   servo.stop();
-  EXPECT_GT(matched, 200);
+  EXPECT_GE(matched, 299);
   EXPECT_FALSE(read_non_finite.load());
   EXPECT_LE(max_read_nu.load(), 32'000'000'001);
   ASSERT_TRUE(eventually([&] { return device.counters().sent == 300; }));

@@ -394,8 +394,9 @@ void add_experiment_options(CLI::App& app, ExperimentOptions& o) {
   app.add_option("--jobs", o.jobs, "participants played at once, 1..256 (default 1)")
       ->type_name("J");
   app.add_option("--persona", o.persona,
-                 "the participants' persona: novice (default), expert, dominant, submissive, "
-                 "unaware; each draws its own parameters from the seed");
+                 "the participants: population (default: a sample of the whole population), or "
+                 "one region of it: novice, expert, dominant, submissive, unaware; each "
+                 "subject's traits and parameters are drawn from its seed");
   app.add_option("--shard", o.shard,
                  "I/N: play only the I-th of N disjoint parts of the participants (join the "
                  "parts with hapticboard merge; docs/cluster.md)")

@@ -20,8 +20,8 @@ struct ExperimentOptions {
   std::string out_dir;
   std::string seed = "1";
   std::string jobs = "1";
-  std::string persona = "novice";
-  std::string shard;  // I/N: the I-th of N disjoint parts of the participants
+  std::string persona = "population";  // a study stands for a sample of people
+  std::string shard;                   // I/N: the I-th of N disjoint parts of the participants
   bool resume = false;
   std::string stylus = "simulated";  // or udp:PORT, with realtime
   bool realtime = false;

@@ -50,10 +50,21 @@ std::string csv_field(const json& v) {
   return v.dump();
 }
 
+// the subject's latent traits in SD of the population, by name
+json traits_json(const player::SubjectTraits& t) {
+  json j = json::object();
+  for (int i = 0; i < player::kTraitCount; ++i) {
+    const auto trait = static_cast<player::Trait>(i);
+    j[player::to_string(trait)] = t.at(trait);
+  }
+  return j;
+}
+
 }  // namespace
 
 json player_params_json(const player::PlayerParams& p) {
   return {{"persona", player::to_string(p.persona)},
+          {"traits", traits_json(p.traits)},
           {"visual_delay_s", p.visual_delay_s},
           {"haptic_delay_s", p.haptic_delay_s},
           {"prediction", p.prediction},
@@ -78,6 +89,8 @@ json player_params_json(const player::PlayerParams& p) {
           {"glance_s", p.glance_s},
           {"trust_learning", p.trust_learning},
           {"fight_patience_s", p.fight_patience_s},
+          {"wrong_target_probability", p.wrong_target_probability},
+          {"recheck_s", p.recheck_s},
           {"play_seed", p.play_seed}};
 }
 

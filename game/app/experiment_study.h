@@ -31,7 +31,7 @@ struct Study {
   int subjects = 1;
   std::uint64_t seed = 1;
   int jobs = 1;
-  player::Persona persona = player::Persona::kNovice;
+  player::Persona persona = player::Persona::kPopulation;
   std::filesystem::path dir;
   bool resume = false;
   // this run plays the participants i with (i - 1) mod count == index - 1

@@ -241,7 +241,8 @@ void add_run_options(CLI::App& run, RunOptions& o) {
       ->required()
       ->type_name("KIND");
   run.add_option("--persona", o.choices.persona,
-                 "the simulated player: novice (default), expert, dominant, submissive, unaware")
+                 "the simulated player: novice (default), expert, dominant, submissive, unaware "
+                 "(regions of the population of docs/simulated-player.md) or population")
       ->type_name("NAME");
   run.add_option("--game", o.game,
                  "original or modified: picks the default level (default modified)")

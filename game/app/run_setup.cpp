@@ -18,7 +18,7 @@ player::Persona persona_option(const std::string& name) {
   if (!persona) {
     throw InputError(
         "", 0, "--persona",
-        "expected novice, expert, dominant, submissive or unaware, got " + quote(name));
+        "expected novice, expert, dominant, submissive, unaware or population, got " + quote(name));
   }
   return *persona;
 }

@@ -1,163 +1,86 @@
 #include "game/player/personas.h"
 
+#include <algorithm>
 #include <numbers>
+
+#include "game/player/normals.h"
 
 namespace hb::game::player {
 namespace {
 
-// The ranges are choices, argued in docs/simulated-player.md. Shared
-// reasoning: visual-motor delays of 100-250 ms, a voluntary bandwidth of a
-// few Hz, a motor-noise coefficient of 5-25% of the command, forces inside
-// the device's 0-4 N (thesis L222) with headroom for transients, and a grip
-// of a few hundred grams around the hand model's default of 0.3 kg, 4 N s/m.
+// Each trait is a Student t with kTraitDof degrees of freedom, scaled to unit
+// variance: 2.3% of subjects lie beyond 2.5 SD on a trait (a normal: 1.2%).
+// Choice: the fewest degrees of freedom that keep the kurtosis finite (5 > 4)
+// while an occasional subject is far out (thesis L610: slow and fault-prone
+// subjects; 1.6% of values replaced as outliers).
+constexpr int kTraitDof = 5;
+// the t's variance is dof / (dof - 2)
+const double kTraitScale = std::sqrt((kTraitDof - 2.0) / kTraitDof);
+// a trait is held within +-4 SD (a t with 5 degrees of freedom passes 10 SD
+// about once in 20000 draws): farther out, the parameters' bounds would hold
+// every parameter anyway. 0.4% of a trait's values are held. Choice.
+constexpr double kTraitLimit_sd = 4.0;
+// a region's draw gives up after this many tries (the rarest region, the
+// unaware at 5.5%, fails all of them with probability below 1e-90)
+constexpr int kMaxTries = 4096;
 
-// careless and impatient: late, little prediction, stiff, noisy, small margins
-constexpr PersonaDistribution kNovice{
-    .visual_delay_s = {0.17, 0.22},
-    .haptic_delay_s = {0.07, 0.09},
-    .prediction = {0.0, 0.3},
-    .kp_N_per_u = {0.5, 0.8},
-    .kd_Ns_per_u = {0.05, 0.2},
-    .bandwidth_Hz = {1.5, 3.0},
-    .noise_coefficient = {0.15, 0.25},
-    .max_force_N = {2.6, 3.4},
-    .cruise_fraction = {0.65, 0.8},
-    .hand_mass_kg = {0.3, 0.45},
-    .hand_damping_Ns_per_m = {3.0, 5.0},
-    .pit_margin_u = {0.0, 0.6},
-    .lookahead_s = {0.0, 0.2},
-    .avoid_gain_N_per_u = {0.5, 1.0},
-    .handover_probability = {0.4, 0.7},
-    .takeover_probability = {0.6, 0.9},
-    .aware_unexplained_probability = {0.1, 0.3},
-    .handover_radius_u = {5.0, 8.0},
-    .relax_patience_s = {2.0, 4.0},
-    .shortcut_probability = {0.2, 0.4},
-    .corner_cut_u = {4.0, 7.0},
-    .glance_s = {0.35, 0.5},
-    .trust_learning = {0.2, 0.35},
-    .fight_patience_s = {2.0, 4.0},
-};
+// one trait: z / sqrt(chi2 / dof), scaled to unit variance
+double draw_trait(Normals& n) noexcept {
+  const double z = n.next();
+  double chi2 = 0.0;
+  for (int i = 0; i < kTraitDof; ++i) {
+    const double x = n.next();
+    chi2 += x * x;
+  }
+  const double t = kTraitScale * z / std::sqrt(chi2 / kTraitDof);
+  return std::clamp(t, -kTraitLimit_sd, kTraitLimit_sd);
+}
 
-// quick, predictive, well damped, quiet, careful near pits, uses the mechanism
-constexpr PersonaDistribution kExpert{
-    .visual_delay_s = {0.12, 0.15},
-    .haptic_delay_s = {0.05, 0.07},
-    .prediction = {0.6, 0.9},
-    .kp_N_per_u = {0.35, 0.5},
-    .kd_Ns_per_u = {0.3, 0.45},
-    .bandwidth_Hz = {3.0, 5.0},
-    .noise_coefficient = {0.05, 0.1},
-    .max_force_N = {2.8, 3.6},
-    .cruise_fraction = {0.5, 0.65},
-    .hand_mass_kg = {0.25, 0.35},
-    .hand_damping_Ns_per_m = {3.5, 5.0},
-    .pit_margin_u = {1.5, 2.2},
-    .lookahead_s = {0.4, 0.6},
-    .avoid_gain_N_per_u = {1.0, 1.5},
-    .handover_probability = {0.8, 0.95},
-    .takeover_probability = {0.8, 0.95},
-    .aware_unexplained_probability = {0.4, 0.7},
-    .handover_radius_u = {7.0, 10.0},
-    .relax_patience_s = {2.0, 3.0},
-    .shortcut_probability = {0.0, 0.0},
-    .corner_cut_u = {2.0, 4.0},
-    .glance_s = {0.2, 0.3},
-    .trust_learning = {0.1, 0.2},
-    .fight_patience_s = {1.5, 3.0},
-};
+// one trait within [lo, hi] SD, by rejection (the conditioned t)
+double draw_trait_within(Normals& n, double lo, double hi) noexcept {
+  for (int i = 0; i < kMaxTries; ++i) {
+    const double t = draw_trait(n);
+    if (t >= lo && t <= hi) return t;
+  }
+  return std::clamp(0.0, lo, hi);
+}
 
-// wants the lead: rarely hands over, always takes control, pushes hard
-constexpr PersonaDistribution kDominant{
-    .visual_delay_s = {0.13, 0.17},
-    .haptic_delay_s = {0.05, 0.07},
-    .prediction = {0.4, 0.7},
-    .kp_N_per_u = {0.45, 0.65},
-    .kd_Ns_per_u = {0.2, 0.35},
-    .bandwidth_Hz = {2.5, 4.0},
-    .noise_coefficient = {0.08, 0.14},
-    .max_force_N = {3.0, 3.6},
-    .cruise_fraction = {0.6, 0.75},
-    .hand_mass_kg = {0.3, 0.4},
-    .hand_damping_Ns_per_m = {3.5, 5.0},
-    .pit_margin_u = {1.0, 1.8},
-    .lookahead_s = {0.3, 0.5},
-    .avoid_gain_N_per_u = {1.0, 1.5},
-    .handover_probability = {0.05, 0.2},
-    .takeover_probability = {0.95, 1.0},
-    .aware_unexplained_probability = {0.3, 0.5},
-    .handover_radius_u = {5.0, 7.0},
-    .relax_patience_s = {1.0, 2.0},
-    .shortcut_probability = {0.0, 0.1},
-    .corner_cut_u = {3.0, 6.0},
-    .glance_s = {0.25, 0.4},
-    .trust_learning = {0.1, 0.2},
-    .fight_patience_s = {4.0, 8.0},
-};
+// the persona regions (choices, docs/simulated-player.md)
+constexpr PersonaRegion kWhole{};
+constexpr PersonaRegion kNoviceRegion{
+    {TraitBound{Trait::kSkill, -HUGE_VAL, 0.0}, TraitBound{Trait::kCarefulness, -HUGE_VAL, 0.0}},
+    2};
+constexpr PersonaRegion kExpertRegion{{TraitBound{Trait::kSkill, 1.0, HUGE_VAL}}, 1};
+constexpr PersonaRegion kDominantRegion{{TraitBound{Trait::kDominance, 1.0, HUGE_VAL}}, 1};
+constexpr PersonaRegion kSubmissiveRegion{{TraitBound{Trait::kDominance, -HUGE_VAL, -1.0}}, 1};
+constexpr PersonaRegion kUnawareRegion{{TraitBound{Trait::kTrust, -HUGE_VAL, kUnawareTrust_sd}}, 1};
 
-// lets the robot lead: hands over nearly always, takes control now and then
-constexpr PersonaDistribution kSubmissive{
-    .visual_delay_s = {0.14, 0.18},
-    .haptic_delay_s = {0.06, 0.08},
-    .prediction = {0.3, 0.6},
-    .kp_N_per_u = {0.3, 0.45},
-    .kd_Ns_per_u = {0.3, 0.45},
-    .bandwidth_Hz = {2.0, 3.5},
-    .noise_coefficient = {0.08, 0.14},
-    .max_force_N = {2.6, 3.2},
-    .cruise_fraction = {0.5, 0.65},
-    .hand_mass_kg = {0.3, 0.4},
-    .hand_damping_Ns_per_m = {4.0, 6.0},
-    .pit_margin_u = {1.2, 2.0},
-    .lookahead_s = {0.3, 0.5},
-    .avoid_gain_N_per_u = {0.8, 1.2},
-    .handover_probability = {0.9, 1.0},
-    .takeover_probability = {0.3, 0.6},
-    .aware_unexplained_probability = {0.3, 0.6},
-    .handover_radius_u = {8.0, 12.0},
-    .relax_patience_s = {1.0, 2.0},
-    .shortcut_probability = {0.0, 0.05},
-    .corner_cut_u = {2.0, 4.0},
-    .glance_s = {0.3, 0.45},
-    .trust_learning = {0.2, 0.3},
-    .fight_patience_s = {1.0, 2.0},
-};
+// the bound of the region on this trait; none is the whole line
+TraitBound bound_on(const PersonaRegion& region, Trait trait) noexcept {
+  for (int i = 0; i < region.count; ++i) {
+    if (region.bounds[static_cast<std::size_t>(i)].trait == trait)
+      return region.bounds[static_cast<std::size_t>(i)];
+  }
+  return TraitBound{trait};
+}
 
-// an average player who never uses the mechanism on purpose (plays as under EC)
-constexpr PersonaDistribution kUnaware{
-    .visual_delay_s = {0.14, 0.19},
-    .haptic_delay_s = {0.06, 0.08},
-    .prediction = {0.2, 0.6},
-    .kp_N_per_u = {0.4, 0.6},
-    .kd_Ns_per_u = {0.2, 0.4},
-    .bandwidth_Hz = {2.0, 4.0},
-    .noise_coefficient = {0.08, 0.18},
-    .max_force_N = {2.6, 3.4},
-    .cruise_fraction = {0.55, 0.7},
-    .hand_mass_kg = {0.28, 0.4},
-    .hand_damping_Ns_per_m = {3.5, 5.0},
-    .pit_margin_u = {0.8, 1.6},
-    .lookahead_s = {0.2, 0.5},
-    .avoid_gain_N_per_u = {0.8, 1.2},
-    .handover_probability = {0.0, 0.0},
-    .takeover_probability = {1.0, 1.0},
-    .aware_unexplained_probability = {0.0, 0.0},
-    .handover_radius_u = {6.0, 8.0},
-    .relax_patience_s = {2.0, 3.0},
-    .shortcut_probability = {0.0, 0.1},
-    .corner_cut_u = {3.0, 6.0},
-    .glance_s = {0.3, 0.45},
-    .trust_learning = {0.1, 0.2},
-    .fight_patience_s = {2.0, 4.0},
-};
-
-double draw(PlayerRandom& rng, const Range& r) noexcept {
-  return rng.uniform(r.lo, r.hi);
+// the traits in their fixed order, each within the region's bound on it
+SubjectTraits draw_traits_from(Normals& n, const PersonaRegion& region) noexcept {
+  SubjectTraits traits;
+  for (int i = 0; i < kTraitCount; ++i) {
+    const TraitBound b = bound_on(region, static_cast<Trait>(i));
+    traits.sd[static_cast<std::size_t>(i)] = draw_trait_within(n, b.lo_sd, b.hi_sd);
+  }
+  return traits;
 }
 
 // a persona's seeds live in separate streams, so subject 3 of the novices is
-// not subject 3 of the experts with other ranges
+// not subject 3 of the experts in another region
 constexpr std::uint64_t kPersonaSalt = 0x51ed27e5a1c0ffeeULL;
+
+std::uint64_t stream_seed(Persona persona, std::uint64_t seed) noexcept {
+  return seed ^ (kPersonaSalt * (static_cast<std::uint64_t>(persona) + 1));
+}
 
 }  // namespace
 
@@ -182,6 +105,8 @@ const char* to_string(Persona persona) noexcept {
       return "submissive";
     case Persona::kUnaware:
       return "unaware";
+    case Persona::kPopulation:
+      return "population";
   }
   return "novice";
 }
@@ -193,52 +118,62 @@ std::optional<Persona> parse_persona(std::string_view name) noexcept {
   return std::nullopt;
 }
 
-const PersonaDistribution& persona_distribution(Persona persona) noexcept {
+const char* to_string(Trait trait) noexcept {
+  switch (trait) {
+    case Trait::kSkill:
+      return "skill";
+    case Trait::kDominance:
+      return "dominance";
+    case Trait::kTrust:
+      return "trust";
+    case Trait::kAttention:
+      return "attention";
+    case Trait::kCarefulness:
+      return "carefulness";
+    case Trait::kVigour:
+      return "vigour";
+  }
+  return "skill";
+}
+
+const PersonaRegion& persona_region(Persona persona) noexcept {
   switch (persona) {
     case Persona::kNovice:
-      return kNovice;
+      return kNoviceRegion;
     case Persona::kExpert:
-      return kExpert;
+      return kExpertRegion;
     case Persona::kDominant:
-      return kDominant;
+      return kDominantRegion;
     case Persona::kSubmissive:
-      return kSubmissive;
+      return kSubmissiveRegion;
     case Persona::kUnaware:
-      return kUnaware;
+      return kUnawareRegion;
+    case Persona::kPopulation:
+      return kWhole;
   }
-  return kNovice;
+  return kWhole;
+}
+
+bool in_region(const PersonaRegion& region, const SubjectTraits& traits) noexcept {
+  for (int i = 0; i < region.count; ++i) {
+    const TraitBound& b = region.bounds[static_cast<std::size_t>(i)];
+    const double t = traits.at(b.trait);
+    if (t < b.lo_sd || t > b.hi_sd) return false;
+  }
+  return true;
+}
+
+SubjectTraits draw_traits(Persona persona, std::uint64_t seed) noexcept {
+  Normals n(stream_seed(persona, seed));
+  return draw_traits_from(n, persona_region(persona));
 }
 
 PlayerParams draw_subject(Persona persona, std::uint64_t seed) noexcept {
-  const PersonaDistribution& d = persona_distribution(persona);
-  PlayerRandom rng(seed ^ (kPersonaSalt * (static_cast<std::uint64_t>(persona) + 1)));
-  PlayerParams p;
+  Normals n(stream_seed(persona, seed));
+  const SubjectTraits traits = draw_traits_from(n, persona_region(persona));
+  PlayerParams p = params_from_traits(traits, n.bits());
   p.persona = persona;
-  p.visual_delay_s = draw(rng, d.visual_delay_s);
-  p.haptic_delay_s = draw(rng, d.haptic_delay_s);
-  p.prediction = draw(rng, d.prediction);
-  p.kp_N_per_u = draw(rng, d.kp_N_per_u);
-  p.kd_Ns_per_u = draw(rng, d.kd_Ns_per_u);
-  p.bandwidth_Hz = draw(rng, d.bandwidth_Hz);
-  p.noise_coefficient = draw(rng, d.noise_coefficient);
-  p.max_force_N = draw(rng, d.max_force_N);
-  p.cruise_fraction = draw(rng, d.cruise_fraction);
-  p.hand.mass_kg = draw(rng, d.hand_mass_kg);
-  p.hand.damping_Ns_per_m = draw(rng, d.hand_damping_Ns_per_m);
-  p.pit_margin_u = draw(rng, d.pit_margin_u);
-  p.lookahead_s = draw(rng, d.lookahead_s);
-  p.avoid_gain_N_per_u = draw(rng, d.avoid_gain_N_per_u);
-  p.handover_probability = draw(rng, d.handover_probability);
-  p.takeover_probability = draw(rng, d.takeover_probability);
-  p.aware_unexplained = rng.uniform() < draw(rng, d.aware_unexplained_probability);
-  p.handover_radius_u = draw(rng, d.handover_radius_u);
-  p.relax_patience_s = draw(rng, d.relax_patience_s);
-  p.shortcut_probability = draw(rng, d.shortcut_probability);
-  p.corner_cut_u = draw(rng, d.corner_cut_u);
-  p.glance_s = draw(rng, d.glance_s);
-  p.trust_learning = draw(rng, d.trust_learning);
-  p.fight_patience_s = draw(rng, d.fight_patience_s);
-  p.play_seed = rng.next();
+  p.play_seed = n.bits();
   return p;
 }
 

@@ -1,8 +1,12 @@
 #pragma once
-// Personas of the simulated player: each a set of parameter distributions
-// (uniform ranges) from which one subject is drawn per seed, so that a
-// virtual experiment has differences between subjects. The ranges and why
-// they are what they are: docs/simulated-player.md.
+// The population of simulated participants: every subject has six latent
+// traits (skill, dominance, trust in the partner, attention, carefulness,
+// vigour), each a standardised Student t with few degrees of freedom (unit
+// variance, heavier tails than a normal, so an occasional subject is far
+// out), and every parameter of its player is a function of one or two traits
+// plus its own small spread, held within bounds. A persona is a named region
+// of the trait space (the expert: skill above +1 SD), drawn by conditioning;
+// `population` is the whole. The distributions and why: docs/simulated-player.md.
 
 #include <array>
 #include <cmath>
@@ -19,11 +23,18 @@ namespace hb::game::player {
 using haptics::HandParams;
 using haptics::SplitMix64;
 
-enum class Persona : std::uint8_t { kNovice, kExpert, kDominant, kSubmissive, kUnaware };
+enum class Persona : std::uint8_t {
+  kNovice,
+  kExpert,
+  kDominant,
+  kSubmissive,
+  kUnaware,
+  kPopulation
+};
 
-inline constexpr std::array<Persona, 5> kAllPersonas{Persona::kNovice, Persona::kExpert,
+inline constexpr std::array<Persona, 6> kAllPersonas{Persona::kNovice,   Persona::kExpert,
                                                      Persona::kDominant, Persona::kSubmissive,
-                                                     Persona::kUnaware};
+                                                     Persona::kUnaware,  Persona::kPopulation};
 
 const char* to_string(Persona persona) noexcept;
 std::optional<Persona> parse_persona(std::string_view name) noexcept;
@@ -37,59 +48,56 @@ class PlayerRandom : public SplitMix64 {
   std::array<double, 2> gaussian_pair() noexcept;
 };
 
-// a uniform range; lo == hi is a fixed value
-struct Range {
-  double lo = 0.0;
-  double hi = 0.0;
+enum class Trait : std::uint8_t {
+  kSkill,        // practice and motor skill: timing, precision, prediction
+  kDominance,    // wanting the lead: hand-over, take-over, push, fight
+  kTrust,        // trust in the partner: the prior of handing over
+  kAttention,    // how quickly the eyes come back and see what is next
+  kCarefulness,  // margins round pits, shortcuts, corners
+  kVigour        // preferred speed: stiffness of intent, cruise force
 };
 
-// the distributions of one persona (uniform in each range)
-struct PersonaDistribution {
-  Range visual_delay_s;
-  // the delay of what the hand feels (the roles changing under it)
-  Range haptic_delay_s;
-  // share of the visual delay the player makes up by extrapolating the ball
-  Range prediction;
-  Range kp_N_per_u;
-  Range kd_Ns_per_u;
-  Range bandwidth_Hz;
-  Range noise_coefficient;
-  Range max_force_N;
-  // share of max_force_N used for steering; the rest is kept for taking control
-  Range cruise_fraction;
-  Range hand_mass_kg;
-  Range hand_damping_Ns_per_m;
-  Range pit_margin_u;
-  Range lookahead_s;
-  Range avoid_gain_N_per_u;
-  // probability of handing over at the first corridor or target approach
-  // (the prior trust in the partner; learnt from then on)
-  Range handover_probability;
-  // probability of taking control at each return to the open board
-  Range takeover_probability;
-  // probability that a subject who was not told of the mechanism uses it anyway
-  Range aware_unexplained_probability;
-  Range handover_radius_u;
-  Range relax_patience_s;
-  // probability of heading straight for a target instead of its corridor
-  Range shortcut_probability;
-  // how far before a corner of its route the player turns toward the next leg
-  Range corner_cut_u;
-  // how long a cue (an icon that changes, a vibration that starts) keeps
-  // the eyes off the board
-  Range glance_s;
-  // how much one relaxed approach moves the trust in the partner
-  Range trust_learning;
-  // how long the player fights a ball that does not go its way before it
-  // gives way to the partner for relax_patience_s
-  Range fight_patience_s;
+inline constexpr int kTraitCount = 6;
+
+const char* to_string(Trait trait) noexcept;
+
+// one subject's traits, in SDs of the population (mean 0, variance 1)
+struct SubjectTraits {
+  std::array<double, kTraitCount> sd{};
+
+  double at(Trait t) const noexcept { return sd[static_cast<std::size_t>(t)]; }
+  double& at(Trait t) noexcept { return sd[static_cast<std::size_t>(t)]; }
 };
+
+// a persona: at most two traits held within [lo, hi] SD; the others free
+struct TraitBound {
+  Trait trait = Trait::kSkill;
+  double lo_sd = -HUGE_VAL;
+  double hi_sd = HUGE_VAL;
+};
+
+struct PersonaRegion {
+  std::array<TraitBound, 2> bounds{};
+  int count = 0;
+};
+
+const PersonaRegion& persona_region(Persona persona) noexcept;
+bool in_region(const PersonaRegion& region, const SubjectTraits& traits) noexcept;
+
+// below this trust (in SD) a subject does not use the mechanism: it never
+// hands over on purpose, always takes control and does not discover the
+// mechanism unexplained (the unaware region)
+inline constexpr double kUnawareTrust_sd = -1.5;
 
 // one subject: plain parameters, const while it plays
 struct PlayerParams {
   Persona persona = Persona::kNovice;
+  // the latent traits this subject's parameters were drawn from
+  SubjectTraits traits;
   double visual_delay_s = 0.15;
+  // the delay of what the hand feels (the roles changing under it)
   double haptic_delay_s = 0.06;
+  // share of the visual delay the player makes up by extrapolating the ball
   double prediction = 0.5;
   // intent: F = kp e - kd v on the perceived ball error e and velocity v
   double kp_N_per_u = 0.4;
@@ -99,6 +107,7 @@ struct PlayerParams {
   // signal-dependent noise: SD = coefficient |command| (Harris and Wolpert 1998)
   double noise_coefficient = 0.1;
   double max_force_N = 3.0;
+  // share of max_force_N used for steering; the rest is kept for taking control
   double cruise_fraction = 0.6;
   // mass and damping of this subject's grip; the caller sets m_per_u
   HandParams hand;
@@ -106,23 +115,44 @@ struct PlayerParams {
   double pit_margin_u = 1.5;
   double lookahead_s = 0.4;
   double avoid_gain_N_per_u = 1.0;
+  // probability of handing over at the first corridor or target approach
+  // (the prior trust in the partner; learnt from then on)
   double handover_probability = 0.8;
+  // probability of taking control at each return to the open board
   double takeover_probability = 0.8;
   // drawn once: uses the mechanism even when it was not explained
   bool aware_unexplained = false;
   double handover_radius_u = 8.0;
   // a relaxed player that is not relieved within this time steers again
   double relax_patience_s = 3.0;
+  // probability of heading straight for a target instead of its corridor
   double shortcut_probability = 0.0;
+  // how far before a corner of its route the player turns toward the next leg
   double corner_cut_u = 4.0;
+  // how long a cue (an icon that changes, a vibration that starts) keeps
+  // the eyes off the board
   double glance_s = 0.3;
+  // how much one relaxed approach moves the trust in the partner
   double trust_learning = 0.2;
+  // how long the player fights a ball that does not go its way before it
+  // gives way to the partner for relax_patience_s
   double fight_patience_s = 3.0;
+  // probability, at each new target, of misreading which cylinder is next
+  // and heading for another (thesis L610: "hit the cylinders in the wrong
+  // order"), and how long before the player looks again and sees its error
+  double wrong_target_probability = 0.0;
+  double recheck_s = 2.0;
   // the seed of the motor noise and of the per-approach decisions
   std::uint64_t play_seed = 1;
 };
 
-const PersonaDistribution& persona_distribution(Persona persona) noexcept;
+// the traits of one subject of the persona's region, drawn from the seed
+SubjectTraits draw_traits(Persona persona, std::uint64_t seed) noexcept;
+
+// the parameters of a subject with these traits, each parameter's own spread
+// drawn from the seed (game/player/population.cpp); persona kPopulation and
+// play_seed 1 until the caller sets them
+PlayerParams params_from_traits(const SubjectTraits& traits, std::uint64_t spread_seed) noexcept;
 
 // one subject of the persona, drawn from the seed (no allocation)
 PlayerParams draw_subject(Persona persona, std::uint64_t seed) noexcept;

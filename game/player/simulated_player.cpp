@@ -22,6 +22,9 @@ constexpr double kVibrationFelt_N = 0.1;
 constexpr double kVibrationEnvelope_s = 0.02;
 // choice: a hand lets go of a force three times faster than it builds one
 constexpr double kReleaseSpeedup = 3.0;
+// the minimum-jerk filter is half way at this share of its time to go
+// (haptics/arm_model.h)
+constexpr double kHalfWayShare = 0.585;
 // choice: a player taking control raises its push by 3 N/s above its
 // cruise force until the robot yields, not straight to its maximum, so that
 // the HIP is no farther from NIP than the takeover needs
@@ -45,6 +48,11 @@ constexpr double kShortcutLearning = 0.5;
 // faster than this, or is within kArrived_u of it
 constexpr double kProgress_u_per_s = 1.5;
 constexpr double kArrived_u = 2.0;
+// choice: in the open a player wants the ball to keep this share of its own
+// pace, the speed toward its aim it has seen the ball make while it led,
+// averaged over this much such play (it starts at kProgress_u_per_s)
+constexpr double kPaceShare = 0.8;
+constexpr double kPaceMemory_s = 10.0;
 // choice: how far along its route the player looks for a point in sight
 // (about two ball diameters of the original game)
 constexpr double kRouteLookahead_u = 16.0;
@@ -86,8 +94,8 @@ bool in_corridor(const Eigen::Vector2d& ball, const Eigen::Vector2d& target,
 // the modified game: its own route, out of the corridor just left, to the
 // mouth of the target's corridor, and in to the target
 void perceive_modified(const PlayerParams& p, const GameView& v, const OwnRoute& r,
-                       Percept& out) noexcept {
-  const Eigen::Vector2d next = r.has_mouth ? r.mouth_u : v.target_u;
+                       const Eigen::Vector2d& target_u, Percept& out) noexcept {
+  const Eigen::Vector2d next = r.has_mouth ? r.mouth_u : target_u;
   if (r.leaving && in_corridor(v.ball_u, r.left_target_u, r.left_mouth_u)) {
     out.leg = 2;
     out.aim_u = cut_toward(v.ball_u, r.left_mouth_u, next, p.corner_cut_u);
@@ -95,14 +103,14 @@ void perceive_modified(const PlayerParams& p, const GameView& v, const OwnRoute&
     return;
   }
   out.mouth_u = next;
-  if (!r.has_mouth || in_corridor(v.ball_u, v.target_u, r.mouth_u)) {
+  if (!r.has_mouth || in_corridor(v.ball_u, target_u, r.mouth_u)) {
     out.leg = 1;
-    out.aim_u = v.target_u;
+    out.aim_u = target_u;
     out.zone = PlayZone::kHandover;
     return;
   }
   out.leg = 0;
-  out.aim_u = cut_toward(v.ball_u, r.mouth_u, v.target_u, p.corner_cut_u);
+  out.aim_u = cut_toward(v.ball_u, r.mouth_u, target_u, p.corner_cut_u);
   const bool near = (v.ball_u - r.mouth_u).norm() < p.handover_radius_u;
   out.zone = near ? PlayZone::kHandover : PlayZone::kOpen;
 }
@@ -111,9 +119,10 @@ void perceive_modified(const PlayerParams& p, const GameView& v, const OwnRoute&
 // is where one yields. The personas' radii are drawn for the modified game's
 // 80 u board; on a smaller board they shrink with it (the original's 40 u
 // board halves them), so that the open part of the way keeps its share.
-void perceive_original(const PlayerParams& p, const GameView& v, Percept& out) noexcept {
-  out.aim_u = v.target_u;
-  const double gap = (v.ball_u - v.target_u).norm() - v.target_radius_u - v.ball_radius_u;
+void perceive_original(const PlayerParams& p, const GameView& v, const Eigen::Vector2d& target_u,
+                       Percept& out) noexcept {
+  out.aim_u = target_u;
+  const double gap = (v.ball_u - target_u).norm() - v.target_radius_u - v.ball_radius_u;
   const double radius_u = p.handover_radius_u * std::min(1.0, v.board_half_width_u / 40.0);
   out.zone = gap < radius_u ? PlayZone::kHandover : PlayZone::kOpen;
 }
@@ -129,6 +138,20 @@ int delay_ticks(double delay_s, double dt_s) noexcept {
   return static_cast<int>(std::clamp(ticks, 0L, static_cast<long>(kPerceptRing - 1)));
 }
 
+// the subject's arm: its hand's mass and damping, the fingertip's defaults
+// (haptics/arm_model.h), and the minimum-jerk times that follow a change of
+// intent as fast as a first-order filter of the subject's bandwidth would at
+// half way (ln 2 / (2 pi f) = 0.59 T), letting go kReleaseSpeedup times faster
+haptics::ArmParams arm_params(const PlayerParams& p) noexcept {
+  haptics::ArmParams a;
+  a.arm_mass_kg = p.hand.mass_kg;
+  a.arm_damping_Ns_per_m = p.hand.damping_Ns_per_m;
+  a.m_per_u = p.hand.m_per_u;
+  a.rise_time_s = std::log(2.0) / (2.0 * std::numbers::pi * p.bandwidth_Hz * kHalfWayShare);
+  a.fall_time_s = a.rise_time_s / kReleaseSpeedup;
+  return a;
+}
+
 }  // namespace
 
 PlayerModel make_player_model(const PlayerParams& params, double m_per_u, double dt_s,
@@ -140,28 +163,36 @@ PlayerModel make_player_model(const PlayerParams& params, double m_per_u, double
   m.delay_ticks = delay_ticks(params.visual_delay_s, dt_s);
   m.haptic_delay_ticks = delay_ticks(params.haptic_delay_s, dt_s);
   m.command_alpha = 1.0 - std::exp(-2.0 * std::numbers::pi * params.bandwidth_Hz * dt_s);
+  m.arm = arm_params(m.params);
+  m.escalation_N_per_tick = kEscalation_N_per_s * dt_s;
   // a first-order filter y += a (x - y) of unit white noise has variance
   // a / (2 - a): scaling its input by sqrt((2 - a) / a) makes it unit variance
-  m.release_alpha =
-      1.0 - std::exp(-2.0 * std::numbers::pi * kReleaseSpeedup * params.bandwidth_Hz * dt_s);
-  m.escalation_N_per_tick = kEscalation_N_per_s * dt_s;
   m.noise_gain = std::sqrt((2.0 - m.command_alpha) / m.command_alpha);
-  m.patience_ticks = static_cast<int>(std::lround(params.relax_patience_s / dt_s));
+  m.habits.relax_patience_ticks = static_cast<int>(std::lround(params.relax_patience_s / dt_s));
   m.glance_ticks = static_cast<int>(std::lround(params.glance_s / dt_s));
-  m.fight_patience_ticks = static_cast<int>(std::lround(params.fight_patience_s / dt_s));
+  m.habits.fight_patience_ticks = static_cast<int>(std::lround(params.fight_patience_s / dt_s));
+  m.habits.reaction_ticks = m.delay_ticks;
+  m.habits.trust_learning = params.trust_learning;
+  m.recheck_ticks = static_cast<int>(std::lround(params.recheck_s / dt_s));
   m.vibration_alpha = 1.0 - std::exp(-dt_s / kVibrationEnvelope_s);
+  m.pace_alpha = 1.0 - std::exp(-dt_s / kPaceMemory_s);
   m.workspace_half_u = limits.workspace_half_mm * 1e-3 / m_per_u;
   return m;
 }
 
 Percept perceive(const PlayerParams& params, const GameView& view, const OwnRoute& route) noexcept {
+  return perceive(params, view, route, view.target_u);
+}
+
+Percept perceive(const PlayerParams& params, const GameView& view, const OwnRoute& route,
+                 const Eigen::Vector2d& target_u) noexcept {
   Percept out;
   out.ball_u = view.ball_u;
   out.ball_velocity_u_per_s = view.ball_velocity_u_per_s;
   out.in_pit = view.in_pit;
-  out.target_u = view.target_u;
+  out.target_u = target_u;
   out.countdown_game = view.countdown_game;
-  out.mouth_u = view.target_u;
+  out.mouth_u = target_u;
   out.icons_visible = view.icons_visible;
   out.icon_robot_scale = view.icon_robot_scale;
   out.aim_u = view.ball_u;
@@ -170,9 +201,9 @@ Percept perceive(const PlayerParams& params, const GameView& view, const OwnRout
     out.aim_u = view.pits[static_cast<std::size_t>(view.in_pit)].escape_u;
     out.zone = PlayZone::kPit;
   } else if (view.countdown_game) {
-    perceive_modified(params, view, route, out);
+    perceive_modified(params, view, route, target_u, out);
   } else {
-    perceive_original(params, view, out);
+    perceive_original(params, view, target_u, out);
   }
   return out;
 }
@@ -271,10 +302,9 @@ bool beyond_pit(const PitBound& bound, const Eigen::Vector2d& p, double margin_u
 SimulatedPlayer::SimulatedPlayer(const PlayerParams& subject, double m_per_u, double dt_s,
                                  const Eigen::Vector2d& hip_start_u, const DeviceLimits& limits)
     : model_(make_player_model(subject, m_per_u, dt_s, limits)), limits_(limits) {
-  state_.hand.position_u = hip_start_u;
-  state_.hand.rest_u = hip_start_u;
+  state_.arm = haptics::arm_at_rest(hip_start_u);
   state_.rng = PlayerRandom(subject.play_seed);
-  state_.trust = subject.handover_probability;
+  state_.habits.trust = subject.handover_probability;
 }
 
 void SimulatedPlayer::observe(const GameView& view) noexcept {
@@ -285,10 +315,11 @@ void SimulatedPlayer::observe(const GameView& view) noexcept {
     std::transform(pits_.begin(), pits_.begin() + pit_count_, pit_bounds_.begin(), pit_bound);
   }
   roles_explained_ = view.roles_explained;
-  if (view.countdown_game) follow_target(view);
-  Percept now = perceive(model_.params, view, own_);
+  const Eigen::Vector2d target_u = believed_target(view);
+  if (view.countdown_game) follow_target(view, target_u);
+  Percept now = perceive(model_.params, view, own_, target_u);
   if (now.leg != 2) own_.leaving = false;
-  if (now.zone == PlayZone::kOpen || now.zone == PlayZone::kHandover) route(view, now);
+  if (now.zone == PlayZone::kOpen || now.zone == PlayZone::kHandover) route(view, target_u, now);
   now.felt_N = state_.device_N;
   now.vibration_N = state_.vibration_N;
   state_.head = (state_.head + 1) % kPerceptRing;
@@ -296,35 +327,75 @@ void SimulatedPlayer::observe(const GameView& view) noexcept {
   state_.filled = std::min(state_.filled + 1, kPerceptRing);
 }
 
+// the cylinder the player believes is next: the coloured one, except that at
+// a new target it misreads the board now and then (wrong_target_probability,
+// thesis L610) and heads for the cylinder nearest the ball among the others,
+// until it looks again (recheck_s), or sooner once the ball is there and
+// nothing happens
+Eigen::Vector2d SimulatedPlayer::believed_target(const GameView& view) noexcept {
+  if (!view.has_target) return view.target_u;
+  if (!has_highlighted_ || view.target_u != highlighted_u_) {
+    const Eigen::Vector2d left_u = highlighted_u_;
+    highlighted_u_ = view.target_u;
+    has_highlighted_ = true;
+    state_.mistaken_ticks = 0;
+    if (state_.rng.uniform() < model_.params.wrong_target_probability &&
+        other_cylinder(view, left_u, state_.wrong_target_u)) {
+      state_.mistaken_ticks = model_.recheck_ticks;
+    }
+  }
+  if (state_.mistaken_ticks == 0) return view.target_u;
+  --state_.mistaken_ticks;
+  const double there_u = view.target_radius_u + view.ball_radius_u + kArrived_u;
+  const bool there = (view.ball_u - state_.wrong_target_u).norm() < there_u;
+  if (there) state_.mistaken_ticks = std::min(state_.mistaken_ticks, model_.delay_ticks);
+  return state_.wrong_target_u;
+}
+
+// the drawn cylinder nearest the ball that is neither the coloured target nor
+// the one just left; false when there is none
+bool SimulatedPlayer::other_cylinder(const GameView& view, const Eigen::Vector2d& left_u,
+                                     Eigen::Vector2d& out_u) const noexcept {
+  double best = INFINITY;
+  for (int i = 0; i < std::min(view.cylinder_count, kViewMaxCylinders); ++i) {
+    const Eigen::Vector2d& c = view.cylinders_u[static_cast<std::size_t>(i)];
+    if (c == view.target_u || c == left_u) continue;
+    const double d = (c - view.ball_u).norm();
+    if (d < best) best = d, out_u = c;
+  }
+  return std::isfinite(best);
+}
+
 // the target's colour moved to another cylinder: the player finds the new
 // target's corridor, and remembers the one its ball is still in
-void SimulatedPlayer::follow_target(const GameView& view) noexcept {
-  if (!view.has_target || (has_target_ && view.target_u == target_u_)) return;
+void SimulatedPlayer::follow_target(const GameView& view,
+                                    const Eigen::Vector2d& target_u) noexcept {
+  if (!view.has_target || (has_target_ && target_u == target_u_)) return;
   if (has_target_ && own_.has_mouth) {
     own_.leaving = true;
     own_.left_target_u = target_u_;
     own_.left_mouth_u = own_.mouth_u;
   }
   has_target_ = true;
-  target_u_ = view.target_u;
-  own_.has_mouth = corridor_mouth(view, view.target_u, own_.mouth_u);
+  target_u_ = target_u;
+  own_.has_mouth = corridor_mouth(view, target_u, own_.mouth_u);
 }
 
 // the original game's cylinders stand in the way: plan a route round them
 // when the target changes and steer for the farthest route point in sight
-void SimulatedPlayer::route(const GameView& view, Percept& now) noexcept {
+void SimulatedPlayer::route(const GameView& view, const Eigen::Vector2d& target_u,
+                            Percept& now) noexcept {
   if (view.countdown_game || view.obstacle_count == 0) return;
-  if (!route_planned_ || view.target_u != planned_target_u_) {
+  if (!route_planned_ || target_u != planned_target_u_) {
     int goal = -1;
     for (int i = 0; i < view.obstacle_count; ++i) {
-      if ((view.obstacles[static_cast<std::size_t>(i)].centre_u - view.target_u).norm() < 1e-6)
-        goal = i;
+      if ((view.obstacles[static_cast<std::size_t>(i)].centre_u - target_u).norm() < 1e-6) goal = i;
     }
     const auto count = static_cast<std::size_t>(std::min(view.obstacle_count, kViewMaxObstacles));
     planner_.plan_from({Eigen::Vector2d(view.board_half_width_u, view.board_half_depth_u),
                         view.ball_radius_u, std::span(view.obstacles.data(), count), goal},
                        view.ball_u);
-    planned_target_u_ = view.target_u;
+    planned_target_u_ = target_u;
     route_planned_ = true;  // once per target, even if the target is not a cylinder of the view
   }
   if (planner_.planned()) now.aim_u = planner_.aim(view.ball_u, kRouteLookahead_u);
@@ -338,7 +409,7 @@ const Percept& SimulatedPlayer::at_delay(int ticks) const noexcept {
 Percept SimulatedPlayer::seen() const noexcept {
   if (state_.filled == 0) {
     Percept p;
-    p.ball_u = state_.hand.position_u;
+    p.ball_u = state_.arm.grip_u;
     p.aim_u = p.ball_u;
     return p;
   }
@@ -382,27 +453,16 @@ void SimulatedPlayer::notice_cues(const Percept& s) noexcept {
   }
 }
 
-void SimulatedPlayer::end_relax(bool relieved) noexcept {
-  // the trust moves toward what this approach showed (a delta rule)
-  state_.trust += model_.params.trust_learning * ((relieved ? 1.0 : 0.0) - state_.trust);
-  state_.relaxed_here = false;
-}
-
 void SimulatedPlayer::enter_zone(PlayZone zone) noexcept {
   const PlayerParams& p = model_.params;
-  if (state_.relaxed_here && !state_.relax_failed) end_relax(true);
-  state_.relaxed_here = false;
-  state_.relax_failed = false;
+  haptics::begin_approach(model_.habits, state_.habits);
   state_.zone = zone;
-  state_.relaxed_ticks = 0;
-  state_.unhappy_ticks = 0;
-  state_.giving_way_ticks = 0;
   // one decision per approach: in a hand-over zone "yield" is handing over
   // (as often as the player trusts the partner to guide), in the open it is
   // taking control (thesis L659-706, Figure 3.22)
   const double u = state_.rng.uniform();
   if (zone == PlayZone::kHandover) {
-    state_.yield_here = u < state_.trust;
+    state_.yield_here = u < state_.habits.trust;
   } else if (zone == PlayZone::kOpen) {
     state_.yield_here = u < p.takeover_probability;
   } else {
@@ -420,18 +480,32 @@ void SimulatedPlayer::enter_zone(PlayZone zone) noexcept {
 
 namespace {
 
-// whether the ball goes the player's way: toward the aim faster than
-// kProgress_u_per_s and more toward it than sideways, or already there
-bool going_my_way(const Percept& s) noexcept {
+// the ball's speed toward the aim, and across it
+struct Heading {
+  double along_u_per_s = 0.0;
+  double sideways_u_per_s = 0.0;
+  bool at_aim = false;
+};
+
+Heading heading_of(const Percept& s) noexcept {
   const Eigen::Vector2d to_aim = s.aim_u - s.ball_u;
   const double distance = to_aim.norm();
-  // at the aim: arrived if near the target; a point of the route under a
-  // ball far from the target is a route that stalled
-  if (distance < kArrived_u) return (s.target_u - s.ball_u).norm() < kStuckDistance_u;
+  if (distance < kNoLength_u) return {0.0, 0.0, true};
   const Eigen::Vector2d dir = to_aim / distance;
   const double along = s.ball_velocity_u_per_s.dot(dir);
-  const double sideways = (s.ball_velocity_u_per_s - along * dir).norm();
-  return along > kProgress_u_per_s && along > sideways;
+  return {along, (s.ball_velocity_u_per_s - along * dir).norm(), false};
+}
+
+// whether the ball goes the player's way: toward the aim faster than
+// `least_u_per_s` and more toward it than sideways, or already there
+bool going_my_way(const Percept& s, double least_u_per_s) noexcept {
+  // at the aim near the target: arrived; a route point close ahead is
+  // judged as any other
+  const bool near_target = (s.target_u - s.ball_u).norm() < kStuckDistance_u;
+  if (near_target && (s.aim_u - s.ball_u).norm() < kArrived_u) return true;
+  const Heading h = heading_of(s);
+  if (h.at_aim) return false;
+  return h.along_u_per_s > least_u_per_s && h.along_u_per_s > h.sideways_u_per_s;
 }
 
 // what the cues say (VHC, explained to the players of experiment II): the
@@ -442,47 +516,40 @@ bool cues_say_robot_leads(const Percept& s, bool vibrating) noexcept {
 
 }  // namespace
 
+// the pace: the ball's speed toward the aim in the open while the player
+// leads and the ball heads its way (more toward the aim than across),
+// averaged over kPaceMemory_s of such play
+void SimulatedPlayer::learn_pace(const Percept& s, bool leading) noexcept {
+  if (s.zone != PlayZone::kOpen || !leading) return;
+  const Heading h = heading_of(s);
+  if (h.at_aim || h.along_u_per_s <= h.sideways_u_per_s) return;
+  state_.pace_u_per_s += model_.pace_alpha * (h.along_u_per_s - state_.pace_u_per_s);
+}
+
 PlayMode SimulatedPlayer::choose_mode(const Percept& s) noexcept {
   const PlayerParams& p = model_.params;
   if (s.zone == PlayZone::kPit || s.zone == PlayZone::kNone) return PlayMode::kSteer;
   // giving way after a fight that brought nothing: the partner may know
   // better; for relax_patience_s, and on while the partner moves the ball
-  if (state_.giving_way_ticks > 0) {
-    const bool moving = s.ball_velocity_u_per_s.norm() > kProgress_u_per_s;
-    if (!moving) --state_.giving_way_ticks;
-    return PlayMode::kRelax;
-  }
+  const bool moving = s.ball_velocity_u_per_s.norm() > kProgress_u_per_s;
+  if (haptics::giving_way(model_.habits, state_.habits, moving)) return PlayMode::kRelax;
   const bool strategic = roles_explained_ || p.aware_unexplained;
   const bool wants_lead =
       !strategic || (s.zone == PlayZone::kOpen ? state_.yield_here : !state_.yield_here);
-  const bool my_way = going_my_way(s);
+  // in the open the ball must also keep the pace the player makes itself
+  // (it takes control "to move faster", L659); near a corridor any progress
+  const double least_u_per_s = s.zone == PlayZone::kOpen
+                                   ? std::max(kProgress_u_per_s, kPaceShare * state_.pace_u_per_s)
+                                   : kProgress_u_per_s;
+  const bool my_way = going_my_way(s, least_u_per_s);
+  learn_pace(s, wants_lead);
+  // the cues (VHC) saying the robot leads: a lead not followed, a relaxed
+  // hand relieved
   const bool robot_signalled = cues_say_robot_leads(s, state_.vibrating);
-  if (wants_lead) return lead_mode(strategic, my_way && !robot_signalled);
-  // relaxing: a person who is not relieved soon enough steers again, and
-  // trusts the partner less; relief is the ball on its way, or the cues
-  // saying the partner has it
-  state_.relaxed_here = true;
-  state_.relaxed_ticks = my_way || robot_signalled ? 0 : state_.relaxed_ticks + 1;
-  if (state_.relaxed_ticks > model_.patience_ticks && !state_.relax_failed) {
-    end_relax(false);
-    state_.relax_failed = true;
-  }
-  // not relieved: it leads again, as one that wants to
-  return state_.relax_failed ? lead_mode(strategic, my_way && !robot_signalled) : PlayMode::kRelax;
-}
-
-// leading: the ball that does not follow (or cues that say the partner
-// leads) makes a strategic player push harder along its way after a
-// reaction time; a fight longer than its patience makes any player give way
-PlayMode SimulatedPlayer::lead_mode(bool strategic, bool satisfied) noexcept {
-  state_.unhappy_ticks = satisfied ? 0 : state_.unhappy_ticks + 1;
-  if (state_.unhappy_ticks > model_.fight_patience_ticks) {
-    state_.unhappy_ticks = 0;
-    state_.giving_way_ticks = model_.patience_ticks;
-    return PlayMode::kRelax;
-  }
-  const bool push = strategic && state_.unhappy_ticks > model_.delay_ticks;
-  return push ? PlayMode::kTakeOver : PlayMode::kSteer;
+  const bool satisfied = my_way && !robot_signalled;
+  if (wants_lead) return haptics::lead(model_.habits, state_.habits, strategic, satisfied);
+  return haptics::relax(model_.habits, state_.habits, my_way || robot_signalled, strategic,
+                        satisfied);
 }
 
 Eigen::Vector2d SimulatedPlayer::intent_N(const Percept& s, PlayMode mode) const noexcept {
@@ -528,15 +595,12 @@ Eigen::Vector2d SimulatedPlayer::avoidance_N(const Percept& s) noexcept {
 }
 
 Eigen::Vector2d SimulatedPlayer::detour_N(const Percept& s) noexcept {
-  // a routed player knows its way round the cylinders and needs no detour,
-  // unless the route's aim lies under a ball far from the target (stalled)
-  const bool stalled = planner_.planned() && (s.aim_u - s.ball_u).norm() < kArrived_u &&
-                       (s.target_u - s.ball_u).norm() > kStuckDistance_u;
-  const Eigen::Vector2d to_aim = (stalled ? s.target_u : s.aim_u) - s.ball_u;
+  // a routed player knows its way round the cylinders and needs no detour
+  // (the planner's aim always leads on along the route, haptics/path_planner.h)
+  const Eigen::Vector2d to_aim = s.aim_u - s.ball_u;
   const bool far = to_aim.norm() > kStuckDistance_u;
   const bool slow = s.ball_velocity_u_per_s.norm() < kStuckSpeed_u_per_s;
-  const bool lost =
-      far && slow && state_.mode != PlayMode::kRelax && (!planner_.planned() || stalled);
+  const bool lost = far && slow && state_.mode != PlayMode::kRelax && !planner_.planned();
   state_.stuck_ticks = lost ? state_.stuck_ticks + 1 : 0;
   if (state_.stuck_ticks > kStuckTicks && state_.detour_ticks == 0) {
     state_.detour_ticks = kDetourTicks;
@@ -556,11 +620,11 @@ Eigen::Vector2d SimulatedPlayer::noisy_voluntary_N() noexcept {
   const std::array<double, 2> g = state_.rng.gaussian_pair();
   const Eigen::Vector2d white{g[0] * m.noise_gain, g[1] * m.noise_gain};
   state_.noise_unit += m.command_alpha * (white - state_.noise_unit);
-  const double sd_N = m.params.noise_coefficient * state_.command_N.norm();
-  Eigen::Vector2d f = saturate(state_.command_N + sd_N * state_.noise_unit, m.params.max_force_N);
+  const double sd_N = m.params.noise_coefficient * state_.command_N().norm();
+  Eigen::Vector2d f = saturate(state_.command_N() + sd_N * state_.noise_unit, m.params.max_force_N);
   // the hand cannot leave the device's workspace: no push further out
   for (int a = 0; a < 2; ++a) {
-    const double h = state_.hand.position_u[a];
+    const double h = state_.arm.grip_u[a];
     if (std::abs(h) >= m.workspace_half_u[a] && f[a] * h > 0.0) f[a] = 0.0;
   }
   return f;
@@ -585,12 +649,10 @@ Eigen::Vector2d SimulatedPlayer::read_position_u(std::int64_t tick) noexcept {
   Eigen::Vector2d intent = intent_N(s, state_.mode) + avoidance_N(s) + detour_N(s);
   intent = yield_to_felt(saturate(intent, model_.params.max_force_N), s);
   if (!finite(intent)) intent.setZero();
-  const bool falling = intent.squaredNorm() < state_.command_N.squaredNorm();
-  const double alpha = falling ? model_.release_alpha : model_.command_alpha;
-  state_.command_N += alpha * (intent - state_.command_N);
+  haptics::shape_voluntary(model_.arm, state_.arm, intent, model_.dt_s);
   state_.voluntary_N = noisy_voluntary_N();
-  hand_step(model_.params.hand, state_.hand, state_.voluntary_N, state_.device_N, model_.dt_s);
-  return state_.hand.position_u;
+  haptics::arm_step(model_.arm, state_.arm, state_.voluntary_N, state_.device_N, model_.dt_s);
+  return state_.arm.grip_u;
 }
 
 // a force in the hand above what the player would push itself (a spring

@@ -11,9 +11,10 @@
 // of a pit), decides whether to steer, relax (hoping the partner guides) or
 // push harder (the ball does not go its way), yields when the felt force
 // exceeds what it would push itself, glances at the icons when a cue draws
-// its eyes, low-passes the intent, adds signal-dependent noise and feeds the
-// voluntary force to the same hand model as the scripted force mode, which
-// also feels the rendered force. Nothing allocates after construction.
+// its eyes, and drives its arm (haptics/arm_model.h): the intent shaped by a
+// minimum-jerk filter, with signal-dependent noise, moves the hand, and the
+// fingertip between hand and device gives way to the rendered force.
+// Nothing allocates after construction.
 // docs/simulated-player.md.
 
 #include <array>
@@ -21,14 +22,16 @@
 
 #include "game/player/game_view.h"
 #include "game/player/personas.h"
-#include "haptics/hand_model.h"
+#include "haptics/arm_model.h"
+#include "haptics/negotiation_habits.h"
 #include "haptics/path_planner.h"
 #include "haptics/stylus.h"
 
 namespace hb::game::player {
 
+using haptics::ArmParams;
+using haptics::ArmState;
 using haptics::DeviceLimits;
-using haptics::HandState;
 using haptics::PathPlanner;
 using haptics::Stylus;
 
@@ -43,8 +46,8 @@ enum class PlayZone : std::uint8_t {
   kPit,       // imprisoned: get out
 };
 
-// what the player does with its hand this tick
-enum class PlayMode : std::uint8_t { kSteer, kRelax, kTakeOver };
+// what the player does with its hand this tick (haptics/negotiation_habits.h)
+using PlayMode = haptics::Stance;
 
 // what the player saw and felt at one tick (the pits do not move: taken
 // from the view)
@@ -111,24 +114,28 @@ struct PlayerModel {
   double dt_s = 0.001;
   int delay_ticks = 150;
   int haptic_delay_ticks = 60;
-  double command_alpha = 0.0;  // first-order low-pass weight per tick
-  double release_alpha = 0.0;  // the same filter when the force falls
+  double command_alpha = 0.0;  // the motor noise's band: first-order weight per tick
+  // the arm: the hand's mass-damper, the fingertip and the minimum-jerk times
+  ArmParams arm;
   double escalation_N_per_tick = 0.0;
   double noise_gain = 1.0;  // makes the filtered noise unit variance
-  int patience_ticks = 3000;
+  // how it negotiates: reaction, patience, trust learning
+  haptics::HabitParams habits;
   int glance_ticks = 300;
-  int fight_patience_ticks = 3000;
+  int recheck_ticks = 2000;
   double vibration_alpha = 0.0;  // the envelope's low-pass weight per tick
+  double pace_alpha = 0.0;       // the pace's weight per tick of leading
   Eigen::Vector2d workspace_half_u{40.0, 40.0};
 };
 
 // the player's state; public for tests and the log
 struct PlayerState {
+  // the intent as the arm has shaped it (the minimum-jerk filter's force)
+  const Eigen::Vector2d& command_N() const noexcept { return arm.voluntary.force_N; }
   std::array<Percept, kPerceptRing> ring{};
   int head = -1;  // last written
   int filled = 0;
-  HandState hand;
-  Eigen::Vector2d command_N{0.0, 0.0};  // the low-passed intent
+  ArmState arm;
   Eigen::Vector2d noise_unit{0.0, 0.0};
   Eigen::Vector2d voluntary_N{0.0, 0.0};
   Eigen::Vector2d device_N{0.0, 0.0};
@@ -146,20 +153,20 @@ struct PlayerState {
   int stuck_ticks = 0;
   int detour_ticks = 0;
   double detour_sign = 1.0;
-  int relaxed_ticks = 0;
   bool avoiding = false;
-  // the belief that the partner helps when the hand relaxes (L706): starts
-  // at the subject's handover_probability, learnt from every relaxed approach
-  double trust = 0.0;
-  bool relax_failed = false;
-  bool relaxed_here = false;
-  // a wanted lead that the ball does not follow, for this long, and the
-  // time left of giving way after a fight that brought nothing
-  int unhappy_ticks = 0;
-  int giving_way_ticks = 0;
+  // the negotiation: the trust in the partner (L706; starts at the
+  // subject's handover_probability, learnt from every relaxed approach), the
+  // lead not followed, the relaxed approach, the giving way after a fight
+  haptics::HabitState habits;
+  // the speed toward its aim the player has seen the ball make while it led
+  // in the open and the ball followed (u/s)
+  double pace_u_per_s = 1.5;
   // a cue drew the eyes to the icons: the board is not watched meanwhile
   int glance_ticks = 0;
   Percept glance_percept;
+  // a misread board: heading for the wrong cylinder for this long
+  int mistaken_ticks = 0;
+  Eigen::Vector2d wrong_target_u{0.0, 0.0};
   double noticed_icon_robot = 0.0;
   bool vibrating = false;
   double vibration_N = 0.0;
@@ -173,6 +180,9 @@ PlayerModel make_player_model(const PlayerParams& params, double m_per_u, double
 // the aim and zone of a view: the player's own route, the escape point of a
 // pit, or the target centre
 Percept perceive(const PlayerParams& params, const GameView& view, const OwnRoute& route) noexcept;
+// the same for the cylinder the player believes is the target
+Percept perceive(const PlayerParams& params, const GameView& view, const OwnRoute& route,
+                 const Eigen::Vector2d& target_u) noexcept;
 
 // signed distance from p to a view pit (negative inside) and the unit
 // direction out of it at the nearest boundary point
@@ -199,16 +209,18 @@ class SimulatedPlayer final : public Stylus, public Onlooker {
   const Percept& at_delay(int ticks) const noexcept;
   void enter_zone(PlayZone zone) noexcept;
   PlayMode choose_mode(const Percept& seen) noexcept;
-  PlayMode lead_mode(bool strategic, bool satisfied) noexcept;
+  void learn_pace(const Percept& seen, bool leading) noexcept;
   Eigen::Vector2d intent_N(const Percept& seen, PlayMode mode) const noexcept;
   Eigen::Vector2d avoidance_N(const Percept& seen) noexcept;
   Eigen::Vector2d noisy_voluntary_N() noexcept;
   Eigen::Vector2d detour_N(const Percept& seen) noexcept;
   Eigen::Vector2d yield_to_felt(const Eigen::Vector2d& intent, const Percept& seen) const noexcept;
-  void route(const GameView& view, Percept& now) noexcept;
-  void follow_target(const GameView& view) noexcept;
+  void route(const GameView& view, const Eigen::Vector2d& target_u, Percept& now) noexcept;
+  void follow_target(const GameView& view, const Eigen::Vector2d& target_u) noexcept;
+  Eigen::Vector2d believed_target(const GameView& view) noexcept;
+  bool other_cylinder(const GameView& view, const Eigen::Vector2d& left_u,
+                      Eigen::Vector2d& out_u) const noexcept;
   void notice_cues(const Percept& seen) noexcept;
-  void end_relax(bool relieved) noexcept;
 
   PlayerModel model_;
   PlayerState state_;
@@ -227,6 +239,9 @@ class SimulatedPlayer final : public Stylus, public Onlooker {
   OwnRoute own_;
   bool has_target_ = false;
   Eigen::Vector2d target_u_{0.0, 0.0};
+  // the cylinder coloured as the target, last seen
+  bool has_highlighted_ = false;
+  Eigen::Vector2d highlighted_u_{0.0, 0.0};
 };
 
 }  // namespace hb::game::player

@@ -110,5 +110,20 @@ TEST(Perception, TheIconsAreInTheViewOnlyWhereTheyAreDrawn) {
   }
 }
 
+TEST(Perception, TheViewShowsEveryCylinderDrawnWhetherSolidOrNot) {
+  for (const GameVersion version : {GameVersion::kModified, GameVersion::kOriginal}) {
+    const RunSetup setup = setup_of({version, "EC", player::Persona::kNovice}, 3);
+    const ServoState state(setup.params);
+    const auto& targets = setup.params.rules.targets;
+    ASSERT_EQ(state.view.cylinder_count, static_cast<int>(targets.size()));
+    ASSERT_GE(targets.size(), 4u);
+    for (std::size_t i = 0; i < targets.size(); ++i) {
+      EXPECT_EQ(state.view.cylinders_u[i], targets[i].centre_u);
+    }
+    // the modified game's targets are not solid: none is an obstacle
+    EXPECT_EQ(state.view.obstacle_count == 0, version == GameVersion::kModified);
+  }
+}
+
 }  // namespace
 }  // namespace hb::game

@@ -89,39 +89,6 @@ Eigen::Vector2d run(SimulatedPlayer& player, const GameView& view, int n,
   return hip;
 }
 
-TEST(Personas, SubjectsOfOnePersonaDifferAndStayInTheirRanges) {
-  for (const Persona persona : kAllPersonas) {
-    const PersonaDistribution& d = persona_distribution(persona);
-    const PlayerParams a = draw_subject(persona, 1);
-    const PlayerParams b = draw_subject(persona, 2);
-    EXPECT_NE(a.visual_delay_s, b.visual_delay_s) << to_string(persona);
-    for (const PlayerParams& p : {a, b}) {
-      EXPECT_GE(p.visual_delay_s, d.visual_delay_s.lo);
-      EXPECT_LE(p.visual_delay_s, d.visual_delay_s.hi);
-      EXPECT_GE(p.max_force_N, d.max_force_N.lo);
-      EXPECT_LE(p.max_force_N, d.max_force_N.hi);
-      EXPECT_LT(p.max_force_N, 4.0);  // thesis L222: the 0-4 N range
-    }
-  }
-}
-
-TEST(Personas, TheSameSeedGivesTheSameSubjectAndNamesRoundTrip) {
-  const PlayerParams a = draw_subject(Persona::kExpert, 7);
-  const PlayerParams b = draw_subject(Persona::kExpert, 7);
-  EXPECT_EQ(a.play_seed, b.play_seed);
-  EXPECT_EQ(a.kp_N_per_u, b.kp_N_per_u);
-  for (const Persona p : kAllPersonas) EXPECT_EQ(parse_persona(to_string(p)), p);
-  EXPECT_FALSE(parse_persona("genius").has_value());
-}
-
-TEST(Personas, TheUnawareNeverUsesTheMechanismAndTheDominantRarelyYields) {
-  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
-    EXPECT_FALSE(draw_subject(Persona::kUnaware, seed).aware_unexplained);
-    EXPECT_LT(draw_subject(Persona::kDominant, seed).handover_probability,
-              draw_subject(Persona::kSubmissive, seed).handover_probability);
-  }
-}
-
 TEST(SimulatedPlayer, PitDistanceIsSignedAndPointsOut) {
   const ViewPit pit = square_pit();
   Eigen::Vector2d dir;
@@ -222,7 +189,10 @@ TEST(SimulatedPlayer, AimsAtTheMouthThenTheTargetCuttingTheCornerAndTheEscapeInA
 }
 
 TEST(SimulatedPlayer, PushesTowardTheTargetWithinItsMaximumForce) {
-  const PlayerParams p = draw_subject(Persona::kNovice, 3);
+  // one that leads near the target (no hand-over, the mechanism unknown)
+  PlayerParams p = draw_subject(Persona::kNovice, 3);
+  p.handover_probability = 0.0;
+  p.aware_unexplained = false;
   SimulatedPlayer player(p, kMPerU, kDt_s, {0.0, 0.0});
   // 0.6 s: before a ball that does not move counts as stuck (0.7 s)
   run(player, open_view({0.0, 0.0}, {30.0, 0.0}), 600, {0.0, 0.0}, 0.25);
@@ -232,12 +202,13 @@ TEST(SimulatedPlayer, PushesTowardTheTargetWithinItsMaximumForce) {
 }
 
 TEST(SimulatedPlayer, RelaxesNearTheTargetWhenItTrustsThePartner) {
-  const PlayerParams p = draw_subject(Persona::kSubmissive, 1);
-  ASSERT_GT(p.handover_probability, 0.9);
+  // a submissive subject who trusts the partner fully hands over on its
+  // first approach, and then its hand is relaxed (the population's
+  // submissive subjects do not all trust it above 0.9: set here)
+  PlayerParams p = draw_subject(Persona::kSubmissive, 1);
+  p.handover_probability = 1.0;
   SimulatedPlayer player(p, kMPerU, kDt_s, {0.0, 0.0});
   GameView v = corridor_view({0.0, 0.0});
-  // the submissive subject hands over on its first approach with probability
-  // above 0.9; this seed's stream does, and then its hand is relaxed
   run(player, v, 1000, {0.0, 0.0}, 0.45);
   EXPECT_EQ(player.state().mode, PlayMode::kRelax);
   EXPECT_LT(player.state().voluntary_N.norm(), 1e-3);
@@ -254,7 +225,7 @@ TEST(SimulatedPlayer, ARobotThatLeavesTheBallStillDoesNotRelieveARelaxedHand) {
   run(still, v, 1500, {0.0, 0.0}, 0.45);
   EXPECT_NE(still.state().mode, PlayMode::kRelax);
   EXPECT_GT(still.state().voluntary_N.norm(), 0.5);
-  EXPECT_NEAR(still.state().trust, 1.0 - p.trust_learning, 1e-12);
+  EXPECT_NEAR(still.state().habits.trust, 1.0 - p.trust_learning, 1e-12);
   // the ball rolls toward the target at 2 u/s: the player stays relaxed
   v.ball_velocity_u_per_s = Eigen::Vector2d(1.0, -1.0).normalized() * 2.0;
   SimulatedPlayer relieved(p, kMPerU, kDt_s, {0.0, 0.0});
@@ -268,13 +239,15 @@ TEST(SimulatedPlayer, ACarelessPlayerLeavesForTheNextCorridorAcrossThePit) {
   // the next corridor's mouth lies straight along +z
   for (const double shortcut : {0.0, 1.0}) {
     PlayerParams p = draw_subject(Persona::kNovice, 1);
+    // one who does not use the mechanism unexplained: it does not relax here
+    p.aware_unexplained = false;
     p.shortcut_probability = shortcut;
     p.corner_cut_u = 2.0;
     SimulatedPlayer player(p, kMPerU, kDt_s, {20.0, -20.0});
     run(player, level_view({20.0, -20.0}, {24.0, -24.0}), 10, {20.0, -20.0}, 0.25);
     // 0.5 s: past the visual delay, before a still ball counts as stuck
     run(player, level_view({20.0, -20.0}, {24.0, 24.0}), 500, {20.0, -20.0}, 0.25);
-    const Eigen::Vector2d f = player.state().command_N;
+    const Eigen::Vector2d f = player.state().command_N();
     SCOPED_TRACE(shortcut);
     EXPECT_GT(f.y(), 0.0);
     if (shortcut > 0.0) {
@@ -345,7 +318,9 @@ void push_against(SimulatedPlayer& player, const GameView& view, int n,
 }
 
 TEST(SimulatedPlayer, TheArmGivesWayToAForceAboveItsOwnPush) {
-  const PlayerParams p = draw_subject(Persona::kNovice, 3);
+  PlayerParams p = draw_subject(Persona::kNovice, 3);
+  // not strategic (unaware of the mechanism): it does not push harder
+  p.aware_unexplained = false;
   const GameView v = open_view({0.0, 0.0}, {30.0, 0.0});
   SimulatedPlayer easy(p, kMPerU, kDt_s, {0.0, 0.0});
   push_against(easy, v, 2000, {-1.0, 0.0});
@@ -354,8 +329,8 @@ TEST(SimulatedPlayer, TheArmGivesWayToAForceAboveItsOwnPush) {
   // against 1 N it pushes its cruise force; against 6 N it gives way in the
   // ratio of its own maximum to the force felt
   const double cruise = p.cruise_fraction * p.max_force_N;
-  EXPECT_GT(easy.state().command_N.x(), 0.9 * cruise);
-  EXPECT_LT(hard.state().command_N.x(), 1.05 * cruise * p.max_force_N / 6.0);
+  EXPECT_GT(easy.state().command_N().x(), 0.9 * cruise);
+  EXPECT_LT(hard.state().command_N().x(), 1.05 * cruise * p.max_force_N / 6.0);
 }
 
 TEST(SimulatedPlayer, AVibrationThatStartsTakesTheEyesOffTheBoardForAGlance) {
@@ -371,11 +346,11 @@ TEST(SimulatedPlayer, AVibrationThatStartsTakesTheEyesOffTheBoardForAGlance) {
   EXPECT_GT(player.state().glance_ticks, 0);
   // during the glance the player still pushes for the old target...
   push_against(player, moved, 150, {0.0, 0.0}, 0.5);
-  EXPECT_GT(player.state().command_N.x(), 3.0 * std::abs(player.state().command_N.y()));
+  EXPECT_GT(player.state().command_N().x(), 3.0 * std::abs(player.state().command_N().y()));
   // ...and after it (0.4 s), for the new one
   push_against(player, moved, 1200, {0.0, 0.0}, 0.5);
   EXPECT_EQ(player.state().glance_ticks, 0);
-  EXPECT_GT(player.state().command_N.y(), 3.0 * std::abs(player.state().command_N.x()));
+  EXPECT_GT(player.state().command_N().y(), 3.0 * std::abs(player.state().command_N().x()));
 }
 
 TEST(SimulatedPlayer, ARelaxedApproachThatTheBallFollowsRaisesTheTrust) {
@@ -393,10 +368,95 @@ TEST(SimulatedPlayer, ARelaxedApproachThatTheBallFollowsRaisesTheTrust) {
     if (player.state().mode != PlayMode::kRelax) continue;  // this approach it did not yield
     v.has_target = false;
     run(player, v, 400, {0.0, 0.0}, 0.45);
-    EXPECT_NEAR(player.state().trust, 0.5 + 0.25 * 0.5, 1e-12);
+    EXPECT_NEAR(player.state().habits.trust, 0.5 + 0.25 * 0.5, 1e-12);
     return;
   }
   FAIL() << "no seed of 20 yielded with a trust of 0.5";
+}
+
+// a subject who leads everywhere: never hands over, does not know the mechanism
+PlayerParams leader(PlayerParams p) {
+  p.handover_probability = 0.0;
+  p.aware_unexplained = false;
+  return p;
+}
+
+// three cylinders drawn: the coloured target at +x, others at -x and +z
+GameView three_cylinders(const Eigen::Vector2d& ball) {
+  GameView v = open_view(ball, {30.0, 0.0});
+  v.cylinder_count = 3;
+  v.cylinders_u[0] = {30.0, 0.0};
+  v.cylinders_u[1] = {-20.0, 0.0};
+  v.cylinders_u[2] = {0.0, 25.0};
+  return v;
+}
+
+TEST(SimulatedPlayer, AMisreadBoardSendsItToTheNearestOtherCylinderUntilItLooksAgain) {
+  PlayerParams p = leader(draw_subject(Persona::kNovice, 1));
+  p.wrong_target_probability = 1.0;
+  p.recheck_s = 1.5;
+  p.visual_delay_s = 0.15;
+  SimulatedPlayer player(p, kMPerU, kDt_s, {0.0, 0.0});
+  const GameView v = three_cylinders({0.0, 0.0});
+  push_against(player, v, 1000, {0.0, 0.0});
+  // the nearest of the others (-20, 0), and a push toward it
+  EXPECT_EQ(player.state().wrong_target_u, Eigen::Vector2d(-20.0, 0.0));
+  EXPECT_LT(player.state().command_N().x(), -0.5);
+  // it looks again after recheck_s (1.5 s) and heads for the coloured one
+  push_against(player, v, 1200, {0.0, 0.0});
+  EXPECT_EQ(player.state().mistaken_ticks, 0);
+  EXPECT_GT(player.state().command_N().x(), 0.5);
+}
+
+TEST(SimulatedPlayer, ABallOnTheWrongCylinderWhereNothingHappensEndsTheMistakeSooner) {
+  PlayerParams p = leader(draw_subject(Persona::kNovice, 1));
+  p.wrong_target_probability = 1.0;
+  p.recheck_s = 10.0;
+  p.visual_delay_s = 0.15;
+  SimulatedPlayer player(p, kMPerU, kDt_s, {0.0, 0.0});
+  push_against(player, three_cylinders({-5.0, 0.0}), 100, {0.0, 0.0});
+  EXPECT_GT(player.state().mistaken_ticks, 9000);
+  // the ball is on (-20, 0) and no countdown starts: a visual delay later it
+  // knows better
+  push_against(player, three_cylinders({-20.0, 0.0}), 200, {0.0, 0.0});
+  EXPECT_EQ(player.state().mistaken_ticks, 0);
+}
+
+TEST(SimulatedPlayer, APlayerWhoNeverMisreadsHeadsForTheColouredCylinder) {
+  PlayerParams p = leader(draw_subject(Persona::kNovice, 1));
+  p.wrong_target_probability = 0.0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    p.play_seed = seed;
+    SimulatedPlayer player(p, kMPerU, kDt_s, {0.0, 0.0});
+    push_against(player, three_cylinders({0.0, 0.0}), 1000, {0.0, 0.0});
+    EXPECT_EQ(player.state().mistaken_ticks, 0);
+    EXPECT_GT(player.state().command_N().x(), 0.5);
+  }
+}
+
+// a strategic player who always leads in the open, far from the corridor of
+// (24, -24), watching a ball that heads for the corridor's mouth at speed_u_per_s
+PlayMode mode_after(SimulatedPlayer& player, double speed_u_per_s, int ticks) {
+  GameView v = level_view({-20.0, 20.0}, {24.0, -24.0});
+  v.roles_explained = true;
+  v.ball_velocity_u_per_s = Eigen::Vector2d(1.0, -1.0).normalized() * speed_u_per_s;
+  run(player, v, ticks, {-20.0, 20.0}, 0.0);
+  return player.state().mode;
+}
+
+TEST(SimulatedPlayer, InTheOpenABallSlowerThanItsOwnPaceMakesItPushToTakeControl) {
+  PlayerParams p = draw_subject(Persona::kNovice, 2);
+  p.takeover_probability = 1.0;
+  p.fight_patience_s = 60.0;
+  // a player that has not led yet is content with 2 u/s...
+  SimulatedPlayer fresh(p, kMPerU, kDt_s, {-20.0, 20.0});
+  EXPECT_EQ(mode_after(fresh, 2.0, 2000), PlayMode::kSteer);
+  // ...one that has led at 4 u/s for 30 s pushes harder at 2 u/s
+  SimulatedPlayer used(p, kMPerU, kDt_s, {-20.0, 20.0});
+  EXPECT_EQ(mode_after(used, 4.0, 30000), PlayMode::kSteer);
+  EXPECT_NEAR(used.state().pace_u_per_s, 4.0, 0.2);
+  EXPECT_EQ(mode_after(used, 2.0, 2000), PlayMode::kTakeOver);
+  EXPECT_EQ(mode_after(used, 3.5, 2000), PlayMode::kSteer);
 }
 
 }  // namespace

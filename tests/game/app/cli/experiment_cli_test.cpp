@@ -46,6 +46,15 @@ TEST(ExperimentCli, Exp2WritesOneRowPerTrialAndTheSameBytesWithOneOrTwoJobs) {
   EXPECT_EQ(m["participants"][1]["order"], "EC-VHC-RE");
   EXPECT_NE(m["participants"][0]["player"]["kp_N_per_u"],
             m["participants"][1]["player"]["kp_N_per_u"]);
+  // by default a sample of the whole population, each with its traits
+  EXPECT_EQ(m["persona"], "population");
+  for (const auto& p : m["participants"]) {
+    EXPECT_EQ(p["player"]["persona"], "population");
+    EXPECT_EQ(p["player"]["traits"].size(), 6u);
+    EXPECT_TRUE(p["player"]["traits"]["dominance"].is_number());
+  }
+  EXPECT_NE(m["participants"][0]["player"]["traits"]["skill"],
+            m["participants"][1]["player"]["traits"]["skill"]);
   std::filesystem::remove_all(dir);
 }
 
@@ -89,8 +98,8 @@ TEST(ExperimentCli, OnlyTheBlocksOfTheChosenTrialsGetALogOrAVideo) {
   const auto dir = fresh_dir("exp2_logs");
   const std::string level = std::string(HB_SOURCE_DIR) + "/tests/game/app/cli/quick_modified.json";
   const Result r = run_hapticboard(
-      "experiment --design exp2 --level " + quoted(std::filesystem::path(level)) + " --out " + quoted(dir / "s") +
-      " --log-trials post,EC:5 --log-format csv.zst --video-trials practice");
+      "experiment --design exp2 --level " + quoted(std::filesystem::path(level)) + " --out " +
+      quoted(dir / "s") + " --log-trials post,EC:5 --log-format csv.zst --video-trials practice");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto s = dir / "s" / "s001";
   for (const char* b : {"b02_evaluation_EC", "b05_post_EC", "b06_post_RE", "b07_post_VHC"})

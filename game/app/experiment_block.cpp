@@ -102,8 +102,10 @@ RunChoices part_choices(const BlockRun& b, const Block& k) {
   return c;
 }
 
-// the participant, with the part's own stream of noise and choices
-Device simulated_participant(const BlockRun& b, const RunSetup& setup, int part) {
+// the participant, with the part's own stream of noise and choices, and
+// what it learnt in the blocks before
+Device simulated_participant(const BlockRun& b, const RunSetup& setup, int part,
+                             const player::Learnt* learnt, player::SimulatedPlayer*& out) {
   const ModelParams& m = setup.params.model;
   const std::uint64_t seed = subject_seed(b.study.seed, b.plan.subject);
   player::PlayerParams p = player::draw_subject(b.study.persona, seed);
@@ -114,6 +116,8 @@ Device simulated_participant(const BlockRun& b, const RunSetup& setup, int part)
   }
   auto player = std::make_unique<player::SimulatedPlayer>(p, m.hand.m_per_u, m.negotiation.dt_s,
                                                           m.board.ball_start_u);
+  if (learnt != nullptr) player->carry_over(*learnt);
+  out = player.get();
   Device d;
   d.owned.onlooker = player.get();
   d.owned.stylus = std::move(player);
@@ -121,7 +125,8 @@ Device simulated_participant(const BlockRun& b, const RunSetup& setup, int part)
 }
 
 // the run's record, and where the part stands in the study
-json part_record(const BlockRun& b, const Part& part, const RunChoices& c, const RunSetup& setup) {
+json part_record(const BlockRun& b, const Part& part, const RunChoices& c, const RunSetup& setup,
+                 const player::Learnt* learnt) {
   const Block& k = part.block;
   json r = run_record(c, setup);
   r["experiment"] = {{"design", to_string(b.study.design)},
@@ -132,6 +137,9 @@ json part_record(const BlockRun& b, const Part& part, const RunChoices& c, const
                      {"first_order", k.first_order},
                      {"break_before_s", k.break_before_s},
                      {"break_reason", k.break_reason}};
+  // what the simulated participant brought from its blocks before
+  if (simulated(b.study))
+    r["experiment"]["learnt_before"] = learnt != nullptr ? learnt_json(*learnt) : json(nullptr);
   if (b.study.realtime) {
     r["experiment"]["stylus"] = b.study.stylus;
     r["experiment"]["part"] = part.number;
@@ -169,6 +177,7 @@ void close_part_files(const RunStats& stats, PartFiles& f) {
 struct PartOutcome {
   RunStats stats;
   json summary;
+  std::optional<player::Learnt> learnt;
 };
 
 // a real-time part keeps each trial as it ends, the practice game with the
@@ -189,21 +198,23 @@ std::function<void(const TrialRecord&)> journal_writer(TrialJournal* journal, in
   };
 }
 
-PartOutcome play_part(const BlockRun& b, const Part& part,
-                      const haptics::ForceCalibration* practice,
+PartOutcome play_part(const BlockRun& b, const Part& part, const BlockCarry& carry,
                       haptics::ForceCalibration* collect) {
   const Block& k = part.block;
+  const haptics::ForceCalibration* practice = carry.practice;
   const RunChoices c = part_choices(b, k);
   RunSetup setup = make_run_setup(c);
-  Device device = simulated(b.study) ? simulated_participant(b, setup, part.number)
-                                     : make_device(c, b.study.bind, setup.params);
+  player::SimulatedPlayer* player = nullptr;
+  Device device = simulated(b.study)
+                      ? simulated_participant(b, setup, part.number, carry.learnt, player)
+                      : make_device(c, b.study.bind, setup.params);
   apply_device_safety(setup.params, device, b.study.realtime);
   ServoState state(setup.params);
   // the practice game's statistics set the thresholds, by the rule a
   // practice game inside a run uses (haptics::apply_calibration)
   if (k.seeded_by_practice && practice != nullptr)
     haptics::apply_calibration(setup.params.condition.roles, state.roles, *practice);
-  const json record = part_record(b, part, c, setup);
+  const json record = part_record(b, part, c, setup, carry.learnt);
   EventLog events(part.base + ".events.jsonl");
   events.write(record);
   PartFiles files;
@@ -221,6 +232,7 @@ PartOutcome play_part(const BlockRun& b, const Part& part,
   PartOutcome out;
   RealtimeStats rt;
   out.stats = play_on_device(setup, state, device, b.study.realtime, limits, outputs, rt);
+  if (player != nullptr) out.learnt = player->learnt();
   close_part_files(out.stats, files);
   events.commit();
   out.summary = summary_json(c, setup, out.stats);
@@ -235,6 +247,7 @@ void save_rows(const BlockRun& b, const BlockResult& r) {
   j["ended"] = to_string(r.end);
   j["rows"] = r.rows;
   if (r.practice) j["practice"] = calibration_json(*r.practice);
+  if (r.learnt) j["learnt"] = learnt_json(*r.learnt);
   AtomicFile f(rows_path(b).string());
   f.write(j.dump(1) + "\n");
   f.commit();
@@ -264,6 +277,7 @@ std::optional<BlockResult> saved_block(const BlockRun& b) {
   for (const Row& r : j["rows"]) saved.rows.push_back(r);
   if (j.contains("practice"))
     saved.practice = calibration_from_json(json(j["practice"]), path.string());
+  if (j.contains("learnt")) saved.learnt = learnt_from_json(json(j["learnt"]), path.string());
   return saved;
 }
 
@@ -271,7 +285,7 @@ int trials_left(const BlockRun& b) {
   return part_to_play(b, journal_trials(b)).block.trials;
 }
 
-BlockResult play_block(const BlockRun& b, const haptics::ForceCalibration* practice) {
+BlockResult play_block(const BlockRun& b, const BlockCarry& carry) {
   const Block& k = b.plan.blocks[b.index];
   std::vector<json> done = journal_trials(b);
   const Part part = part_to_play(b, done);
@@ -279,8 +293,9 @@ BlockResult play_block(const BlockRun& b, const haptics::ForceCalibration* pract
   if (part.block.trials > 0) {
     haptics::ForceCalibration collected;
     haptics::ForceCalibration* collect = k.collects_practice ? &collected : nullptr;
-    const PartOutcome o = play_part(b, part, practice, collect);
+    const PartOutcome o = play_part(b, part, carry, collect);
     r.end = o.stats.end;
+    r.learnt = o.learnt;
     r.played_s = o.summary.value("simulated_s", 0.0);
     if (collect != nullptr) r.practice = collected;
     for (const json& t : o.summary.at("trials")) {

@@ -15,6 +15,7 @@
 #include "game/app/batch_runner.h"
 #include "game/app/experiment_rows.h"
 #include "game/app/experiment_study.h"
+#include "game/player/simulated_player.h"
 #include "haptics/force_statistics.h"
 
 namespace hb::game::app {
@@ -38,6 +39,9 @@ struct BlockResult {
   std::optional<haptics::ForceCalibration> practice;
   // the trials of the block still to play when it ended early
   int trials_left = 0;
+  // what the simulated participant had learnt by the block's end (none for a
+  // person at a device)
+  std::optional<player::Learnt> learnt;
 };
 
 // the result of a block played whole before (its rows file); none otherwise.
@@ -48,8 +52,16 @@ std::optional<BlockResult> saved_block(const BlockRun& b);
 // where an unfinished block is played again whole)
 int trials_left(const BlockRun& b);
 
-// plays the block, or what is left of it; saves its rows once it is done.
-// `practice`: the practice game's statistics for a block they seed
-BlockResult play_block(const BlockRun& b, const haptics::ForceCalibration* practice);
+// what a block carries from the ones before it
+struct BlockCarry {
+  // the practice game's statistics, for a block they seed
+  const haptics::ForceCalibration* practice = nullptr;
+  // what the simulated participant learnt in the block before (none: it
+  // starts from its subject's priors)
+  const player::Learnt* learnt = nullptr;
+};
+
+// plays the block, or what is left of it; saves its rows once it is done
+BlockResult play_block(const BlockRun& b, const BlockCarry& carry);
 
 }  // namespace hb::game::app

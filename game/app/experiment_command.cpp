@@ -247,11 +247,14 @@ ParticipantResult run_participant(const Study& s, int subject, OperatorConsole* 
   fs::create_directories(folder);
   ParticipantResult result;
   std::optional<haptics::ForceCalibration> practice;
+  // a simulated participant takes what it learnt into the next block
+  std::optional<player::Learnt> learnt;
   bool first_of_sitting = true;
   for (std::size_t i = 0; i < plan.blocks.size(); ++i) {
     BlockRun b{s, plan, i, folder};
     if (auto saved = saved_block(b)) {
       if (saved->practice) practice = saved->practice;
+      if (saved->learnt) learnt = saved->learnt;
       for (Row& r : saved->rows) result.rows.push_back(std::move(r));
       continue;
     }
@@ -260,13 +263,15 @@ ParticipantResult run_participant(const Study& s, int subject, OperatorConsole* 
       return result;
     }
     first_of_sitting = false;
-    const BlockResult o = play_block(b, practice ? &*practice : nullptr);
+    const BlockResult o =
+        play_block(b, {practice ? &*practice : nullptr, learnt ? &*learnt : nullptr});
     if (op != nullptr) after_block(*op, b, o);
     if (o.end == RunEnd::kInterrupted) {
       result.interrupted = true;
       return result;
     }
     if (o.practice) practice = o.practice;
+    if (o.learnt) learnt = o.learnt;
     result.simulated_s += o.played_s;
     for (const Row& r : o.rows) result.rows.push_back(r);
     if (o.end == RunEnd::kTrials) continue;

@@ -60,6 +60,19 @@ json traits_json(const player::SubjectTraits& t) {
   return j;
 }
 
+double learnt_field(const json& j, const std::string& source, const char* name, double lo,
+                    double hi) {
+  const std::string field = std::string("learnt.") + name;
+  if (!j.contains(name) || !j[name].is_number()) {
+    throw InputError(source, 0, field, "missing, or not a number");
+  }
+  const double v = j[name].get<double>();
+  if (!(v >= lo && v <= hi)) {
+    throw InputError(source, 0, field, "out of its range: " + j[name].dump());
+  }
+  return v;
+}
+
 }  // namespace
 
 json player_params_json(const player::PlayerParams& p) {
@@ -111,6 +124,20 @@ haptics::ForceCalibration calibration_from_json(const json& j, const std::string
   c.norm = moments_from(j.value("norm", json()), source, "practice.norm");
   c.bad_samples = j["bad_samples"].get<std::int64_t>();
   return c;
+}
+
+json learnt_json(const player::Learnt& l) {
+  return {
+      {"trust", l.trust}, {"pace_u_per_s", l.pace_u_per_s}, {"shortcut_scale", l.shortcut_scale}};
+}
+
+player::Learnt learnt_from_json(const json& j, const std::string& source) {
+  if (!j.is_object()) throw InputError(source, 0, "learnt", "not what this program wrote");
+  player::Learnt l;
+  l.trust = learnt_field(j, source, "trust", 0.0, 1.0);
+  l.pace_u_per_s = learnt_field(j, source, "pace_u_per_s", 1e-9, 1e6);
+  l.shortcut_scale = learnt_field(j, source, "shortcut_scale", 0.0, 1.0);
+  return l;
 }
 
 std::vector<Row> block_rows(const ParticipantPlan& plan, std::size_t block, const json& summary) {

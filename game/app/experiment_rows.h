@@ -10,6 +10,7 @@
 
 #include "game/app/experiment_design.h"
 #include "game/player/personas.h"
+#include "game/player/simulated_player.h"
 #include "haptics/force_statistics.h"
 
 namespace hb::game::app {
@@ -21,6 +22,14 @@ nlohmann::json player_params_json(const player::PlayerParams& p);
 nlohmann::json calibration_json(const haptics::ForceCalibration& c);
 // throws InputError naming `source` when the object is not one calibration_json wrote
 haptics::ForceCalibration calibration_from_json(const nlohmann::json& j, const std::string& source);
+
+// what a simulated participant learnt by the end of a block (kept with the
+// block's rows, so a resumed study carries it into the next block as an
+// uninterrupted one does)
+nlohmann::json learnt_json(const player::Learnt& l);
+// throws InputError naming `source` and the field when one is missing or out
+// of its range (trust and shortcut_scale 0..1, pace above 0 u/s)
+player::Learnt learnt_from_json(const nlohmann::json& j, const std::string& source);
 
 // one row per trial of the block's summary (calibration games left out):
 // subject, design, order, condition, phase, trial, then the summary's

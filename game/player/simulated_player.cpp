@@ -307,6 +307,16 @@ SimulatedPlayer::SimulatedPlayer(const PlayerParams& subject, double m_per_u, do
   state_.habits.trust = subject.handover_probability;
 }
 
+Learnt SimulatedPlayer::learnt() const noexcept {
+  return {state_.habits.trust, state_.pace_u_per_s, state_.shortcut_scale};
+}
+
+void SimulatedPlayer::carry_over(const Learnt& learnt) noexcept {
+  state_.habits.trust = learnt.trust;
+  state_.pace_u_per_s = learnt.pace_u_per_s;
+  state_.shortcut_scale = learnt.shortcut_scale;
+}
+
 void SimulatedPlayer::observe(const GameView& view) noexcept {
   // the pits do not move; copy them only when the layout changes
   if (view.pit_count != pit_count_) {

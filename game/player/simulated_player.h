@@ -174,6 +174,16 @@ struct PlayerState {
   PlayerRandom rng{1};
 };
 
+// what a participant has learnt by the end of a block and takes into the
+// next one of the same session (L706: people adapt across trials, whatever
+// the condition): its trust in the partner, the pace it has seen the ball
+// make under its lead, and how often it still cuts a corner after falls
+struct Learnt {
+  double trust = 0.0;
+  double pace_u_per_s = 1.5;
+  double shortcut_scale = 1.0;
+};
+
 PlayerModel make_player_model(const PlayerParams& params, double m_per_u, double dt_s,
                               const DeviceLimits& limits);
 
@@ -203,6 +213,11 @@ class SimulatedPlayer final : public Stylus, public Onlooker {
 
   const PlayerModel& model() const noexcept { return model_; }
   const PlayerState& state() const noexcept { return state_; }
+
+  // what it has learnt so far, and starting from what an earlier block taught
+  // (before the first tick; a new player starts from its subject's priors)
+  Learnt learnt() const noexcept;
+  void carry_over(const Learnt& learnt) noexcept;
 
  private:
   Percept seen() const noexcept;

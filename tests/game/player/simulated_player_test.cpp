@@ -459,5 +459,27 @@ TEST(SimulatedPlayer, InTheOpenABallSlowerThanItsOwnPaceMakesItPushToTakeControl
   EXPECT_EQ(mode_after(used, 3.5, 2000), PlayMode::kSteer);
 }
 
+// the next block's player starts where the last one's learning ended: the
+// same pace and trust, so it pushes at 2 u/s as the one that led at 4 u/s did
+TEST(SimulatedPlayer, APlayerCarriedOverStartsFromWhatTheLastOneLearnt) {
+  PlayerParams p = draw_subject(Persona::kNovice, 2);
+  p.takeover_probability = 1.0;
+  p.fight_patience_s = 60.0;
+  SimulatedPlayer fresh(p, kMPerU, kDt_s, {-20.0, 20.0});
+  EXPECT_EQ(fresh.learnt().trust, p.handover_probability);
+  EXPECT_EQ(fresh.learnt().pace_u_per_s, 1.5);
+  EXPECT_EQ(fresh.learnt().shortcut_scale, 1.0);
+  SimulatedPlayer used(p, kMPerU, kDt_s, {-20.0, 20.0});
+  EXPECT_EQ(mode_after(used, 4.0, 30000), PlayMode::kSteer);
+  const Learnt learnt = used.learnt();
+  EXPECT_NEAR(learnt.pace_u_per_s, 4.0, 0.2);
+  SimulatedPlayer next(p, kMPerU, kDt_s, {-20.0, 20.0});
+  next.carry_over(learnt);
+  EXPECT_EQ(next.learnt().pace_u_per_s, learnt.pace_u_per_s);
+  EXPECT_EQ(next.learnt().trust, learnt.trust);
+  EXPECT_EQ(mode_after(next, 2.0, 2000), PlayMode::kTakeOver);
+  EXPECT_EQ(mode_after(fresh, 2.0, 2000), PlayMode::kSteer);
+}
+
 }  // namespace
 }  // namespace hb::game::player

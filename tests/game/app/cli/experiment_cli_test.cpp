@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -89,6 +90,38 @@ TEST(ExperimentCli, AStudyKilledAtARandomMomentResumesToTheSameTrials) {
   ASSERT_EQ(resumed.status, 0) << "killed after " << after_ms << " ms: " << resumed.err;
   EXPECT_EQ(read_file(dir / "cut" / "trials.csv"), read_file(dir / "whole" / "trials.csv"))
       << "killed after " << after_ms << " ms";
+  std::filesystem::remove_all(dir);
+}
+
+// what a simulated participant learnt in one block (its trust, its pace) is
+// where it starts the next: each block's record says what it brought, and
+// that is what the block before kept with its rows
+TEST(ExperimentCli, AParticipantTakesWhatItLearntIntoItsNextBlock) {
+  const auto dir = fresh_dir("exp2_learnt");
+  const Result r =
+      run_hapticboard("experiment --design exp2 --subjects 1 --seed 7 --out " + quoted(dir / "s"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::vector<std::filesystem::path> events;
+  for (const auto& e : std::filesystem::directory_iterator(dir / "s" / "s001")) {
+    if (e.path().string().ends_with(".events.jsonl")) events.push_back(e.path());
+  }
+  std::sort(events.begin(), events.end());
+  ASSERT_EQ(events.size(), 7u);
+  nlohmann::json before;  // the first block brings nothing
+  int changed = 0;
+  for (const auto& path : events) {
+    const std::string text = read_file(path);
+    const auto record = nlohmann::json::parse(text.substr(0, text.find('\n')));
+    EXPECT_EQ(record["experiment"]["learnt_before"], before) << path;
+    std::string rows = path.string();
+    rows.replace(rows.size() - std::string(".events.jsonl").size(), std::string::npos,
+                 ".rows.json");
+    const nlohmann::json after = nlohmann::json::parse(read_file(rows))["learnt"];
+    ASSERT_TRUE(after["trust"].is_number()) << rows;
+    if (after != before) ++changed;
+    before = after;
+  }
+  EXPECT_GE(changed, 6) << "a block in which the participant learnt nothing";
   std::filesystem::remove_all(dir);
 }
 

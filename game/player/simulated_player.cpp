@@ -520,8 +520,8 @@ bool going_my_way(const Percept& s, double least_u_per_s) noexcept {
 
 // what the cues say (VHC, explained to the players of experiment II): the
 // robot's icon the larger, or the hand vibrating, means the robot leads
-bool cues_say_robot_leads(const Percept& s, bool vibrating) noexcept {
-  return (s.icons_visible && s.icon_robot_scale > 0.5) || vibrating;
+bool cues_say_robot_leads(const Percept& s, bool vibrating, bool robot_shrinking) noexcept {
+  return (s.icons_visible && s.icon_robot_scale > 0.5 && !robot_shrinking) || vibrating;
 }
 
 }  // namespace
@@ -555,7 +555,11 @@ PlayMode SimulatedPlayer::choose_mode(const Percept& s) noexcept {
   learn_pace(s, wants_lead);
   // the cues (VHC) saying the robot leads: a lead not followed, a relaxed
   // hand relieved
-  const bool robot_signalled = cues_say_robot_leads(s, state_.vibrating);
+  // a robot icon that shrinks is a robot giving the lead up (the icons
+  // change smoothly with the transition, L490-515)
+  const bool shrinking = s.icons_visible && s.icon_robot_scale < state_.icon_robot_seen;
+  state_.icon_robot_seen = s.icon_robot_scale;
+  const bool robot_signalled = cues_say_robot_leads(s, state_.vibrating, shrinking);
   const bool satisfied = my_way && !robot_signalled;
   if (wants_lead) return haptics::lead(model_.habits, state_.habits, strategic, satisfied);
   return haptics::relax(model_.habits, state_.habits, my_way || robot_signalled, strategic,

@@ -459,6 +459,38 @@ TEST(SimulatedPlayer, InTheOpenABallSlowerThanItsOwnPaceMakesItPushToTakeControl
   EXPECT_EQ(mode_after(used, 3.5, 2000), PlayMode::kSteer);
 }
 
+// the mode after `ticks` in the open with the ball going the player's way at
+// 2 u/s and the robot's icon drawn at `scale0`, changing by `per_tick`
+PlayMode mode_with_icon(SimulatedPlayer& player, double scale0, double per_tick, int ticks) {
+  GameView v = level_view({-20.0, 20.0}, {24.0, -24.0});
+  v.roles_explained = true;
+  v.ball_velocity_u_per_s = Eigen::Vector2d(1.0, -1.0).normalized() * 2.0;
+  v.icons_visible = true;
+  for (int t = 0; t < ticks; ++t) {
+    v.icon_robot_scale = scale0 + per_tick * t;
+    player.observe(v);
+    player.read_position_u(t);
+    player.write_force_N({0.0, 0.0, 0.0});
+  }
+  return player.state().mode;
+}
+
+// VHC's icons as the players were told (L490-515): the robot's icon the
+// larger means the robot leads, and a player who wants the lead pushes
+// although the ball goes its way; an icon that shrinks is a robot giving the
+// lead up, and the player stops pushing
+TEST(SimulatedPlayer, ARobotIconThatShrinksSaysTheRobotGivesUpTheLead) {
+  PlayerParams p = draw_subject(Persona::kNovice, 2);
+  p.takeover_probability = 1.0;
+  p.fight_patience_s = 60.0;
+  SimulatedPlayer none(p, kMPerU, kDt_s, {-20.0, 20.0});
+  EXPECT_EQ(mode_with_icon(none, 0.1, 0.0, 2000), PlayMode::kSteer);
+  SimulatedPlayer large(p, kMPerU, kDt_s, {-20.0, 20.0});
+  EXPECT_EQ(mode_with_icon(large, 0.9, 0.0, 2000), PlayMode::kTakeOver);
+  SimulatedPlayer shrinking(p, kMPerU, kDt_s, {-20.0, 20.0});
+  EXPECT_EQ(mode_with_icon(shrinking, 0.9, -1e-4, 2000), PlayMode::kSteer);
+}
+
 // the next block's player starts where the last one's learning ended: the
 // same pace and trust, so it pushes at 2 u/s as the one that led at 4 u/s did
 TEST(SimulatedPlayer, APlayerCarriedOverStartsFromWhatTheLastOneLearnt) {

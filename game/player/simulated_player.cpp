@@ -175,7 +175,7 @@ PlayerModel make_player_model(const PlayerParams& params, double m_per_u, double
   m.habits.trust_learning = params.trust_learning;
   m.recheck_ticks = static_cast<int>(std::lround(params.recheck_s / dt_s));
   m.vibration_alpha = 1.0 - std::exp(-dt_s / kVibrationEnvelope_s);
-  m.pace_alpha = 1.0 - std::exp(-dt_s / kPaceMemory_s);
+  m.pace = haptics::pace_params(kPaceShare, kProgress_u_per_s, kPaceMemory_s, dt_s);
   m.workspace_half_u = limits.workspace_half_mm * 1e-3 / m_per_u;
   return m;
 }
@@ -308,12 +308,12 @@ SimulatedPlayer::SimulatedPlayer(const PlayerParams& subject, double m_per_u, do
 }
 
 Learnt SimulatedPlayer::learnt() const noexcept {
-  return {state_.habits.trust, state_.pace_u_per_s, state_.shortcut_scale};
+  return {state_.habits.trust, state_.pace.u_per_s, state_.shortcut_scale};
 }
 
 void SimulatedPlayer::carry_over(const Learnt& learnt) noexcept {
   state_.habits.trust = learnt.trust;
-  state_.pace_u_per_s = learnt.pace_u_per_s;
+  state_.pace.u_per_s = learnt.pace_u_per_s;
   state_.shortcut_scale = learnt.shortcut_scale;
 }
 
@@ -491,19 +491,8 @@ void SimulatedPlayer::enter_zone(PlayZone zone) noexcept {
 namespace {
 
 // the ball's speed toward the aim, and across it
-struct Heading {
-  double along_u_per_s = 0.0;
-  double sideways_u_per_s = 0.0;
-  bool at_aim = false;
-};
-
-Heading heading_of(const Percept& s) noexcept {
-  const Eigen::Vector2d to_aim = s.aim_u - s.ball_u;
-  const double distance = to_aim.norm();
-  if (distance < kNoLength_u) return {0.0, 0.0, true};
-  const Eigen::Vector2d dir = to_aim / distance;
-  const double along = s.ball_velocity_u_per_s.dot(dir);
-  return {along, (s.ball_velocity_u_per_s - along * dir).norm(), false};
+haptics::Heading heading_of(const Percept& s) noexcept {
+  return haptics::heading_of(s.ball_u, s.ball_velocity_u_per_s, s.aim_u);
 }
 
 // whether the ball goes the player's way: toward the aim faster than
@@ -513,9 +502,7 @@ bool going_my_way(const Percept& s, double least_u_per_s) noexcept {
   // judged as any other
   const bool near_target = (s.target_u - s.ball_u).norm() < kStuckDistance_u;
   if (near_target && (s.aim_u - s.ball_u).norm() < kArrived_u) return true;
-  const Heading h = heading_of(s);
-  if (h.at_aim) return false;
-  return h.along_u_per_s > least_u_per_s && h.along_u_per_s > h.sideways_u_per_s;
+  return haptics::going_its_way(heading_of(s), least_u_per_s);
 }
 
 // what the cues say (VHC, explained to the players of experiment II): the
@@ -531,9 +518,7 @@ bool cues_say_robot_leads(const Percept& s, bool vibrating, bool robot_shrinking
 // averaged over kPaceMemory_s of such play
 void SimulatedPlayer::learn_pace(const Percept& s, bool leading) noexcept {
   if (s.zone != PlayZone::kOpen || !leading) return;
-  const Heading h = heading_of(s);
-  if (h.at_aim || h.along_u_per_s <= h.sideways_u_per_s) return;
-  state_.pace_u_per_s += model_.pace_alpha * (h.along_u_per_s - state_.pace_u_per_s);
+  haptics::learn_pace(model_.pace, state_.pace, heading_of(s));
 }
 
 PlayMode SimulatedPlayer::choose_mode(const Percept& s) noexcept {
@@ -549,7 +534,7 @@ PlayMode SimulatedPlayer::choose_mode(const Percept& s) noexcept {
   // in the open the ball must also keep the pace the player makes itself
   // (it takes control "to move faster", L659); near a corridor any progress
   const double least_u_per_s = s.zone == PlayZone::kOpen
-                                   ? std::max(kProgress_u_per_s, kPaceShare * state_.pace_u_per_s)
+                                   ? haptics::wanted_speed(model_.pace, state_.pace)
                                    : kProgress_u_per_s;
   const bool my_way = going_my_way(s, least_u_per_s);
   learn_pace(s, wants_lead);

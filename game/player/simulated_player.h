@@ -24,6 +24,7 @@
 #include "game/player/personas.h"
 #include "haptics/arm_model.h"
 #include "haptics/negotiation_habits.h"
+#include "haptics/own_pace.h"
 #include "haptics/path_planner.h"
 #include "haptics/stylus.h"
 
@@ -124,7 +125,7 @@ struct PlayerModel {
   int glance_ticks = 300;
   int recheck_ticks = 2000;
   double vibration_alpha = 0.0;  // the envelope's low-pass weight per tick
-  double pace_alpha = 0.0;       // the pace's weight per tick of leading
+  haptics::PaceParams pace;      // the pace it wants the ball to keep
   Eigen::Vector2d workspace_half_u{40.0, 40.0};
 };
 
@@ -160,7 +161,7 @@ struct PlayerState {
   haptics::HabitState habits;
   // the speed toward its aim the player has seen the ball make while it led
   // in the open and the ball followed (u/s)
-  double pace_u_per_s = 1.5;
+  haptics::PaceState pace;
   // a cue drew the eyes to the icons: the board is not watched meanwhile
   int glance_ticks = 0;
   Percept glance_percept;

@@ -11,3 +11,5 @@ hb_add_test(path_planner_test SOURCES path_planner_test.cpp LIBS hb_haptics LABE
 # the arm of a simulated person at the device (docs/simulated-player.md "The arm")
 hb_add_test(arm_model_test SOURCES arm_model_test.cpp LIBS hb_haptics LABELS player)
 hb_add_test(negotiation_habits_test SOURCES negotiation_habits_test.cpp LIBS hb_haptics LABELS player)
+# a person's own pace, the speed part of its intention (docs/simulated-player.md)
+hb_add_test(own_pace_test SOURCES own_pace_test.cpp LIBS hb_haptics LABELS player)

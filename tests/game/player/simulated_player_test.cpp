@@ -454,7 +454,7 @@ TEST(SimulatedPlayer, InTheOpenABallSlowerThanItsOwnPaceMakesItPushToTakeControl
   // ...one that has led at 4 u/s for 30 s pushes harder at 2 u/s
   SimulatedPlayer used(p, kMPerU, kDt_s, {-20.0, 20.0});
   EXPECT_EQ(mode_after(used, 4.0, 30000), PlayMode::kSteer);
-  EXPECT_NEAR(used.state().pace_u_per_s, 4.0, 0.2);
+  EXPECT_NEAR(used.state().pace.u_per_s, 4.0, 0.2);
   EXPECT_EQ(mode_after(used, 2.0, 2000), PlayMode::kTakeOver);
   EXPECT_EQ(mode_after(used, 3.5, 2000), PlayMode::kSteer);
 }

@@ -1,0 +1,43 @@
+#include "haptics/own_pace.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hb::haptics {
+
+namespace {
+
+// an aim closer than this has no direction
+constexpr double kNoLength_u = 1e-9;
+
+}  // namespace
+
+Heading heading_of(const Eigen::Vector2d& position_u, const Eigen::Vector2d& velocity_u_per_s,
+                   const Eigen::Vector2d& aim_u) noexcept {
+  const Eigen::Vector2d to_aim = aim_u - position_u;
+  const double distance = to_aim.norm();
+  if (distance < kNoLength_u) return {0.0, 0.0, true};
+  const Eigen::Vector2d dir = to_aim / distance;
+  const double along = velocity_u_per_s.dot(dir);
+  return {along, (velocity_u_per_s - along * dir).norm(), false};
+}
+
+bool going_its_way(const Heading& h, double least_u_per_s) noexcept {
+  if (h.at_aim) return false;
+  return h.along_u_per_s > least_u_per_s && h.along_u_per_s > h.sideways_u_per_s;
+}
+
+PaceParams pace_params(double share, double least_u_per_s, double memory_s, double dt_s) noexcept {
+  return {share, least_u_per_s, 1.0 - std::exp(-dt_s / memory_s)};
+}
+
+void learn_pace(const PaceParams& p, PaceState& s, const Heading& h) noexcept {
+  if (h.at_aim || h.along_u_per_s <= h.sideways_u_per_s) return;
+  s.u_per_s += p.alpha * (h.along_u_per_s - s.u_per_s);
+}
+
+double wanted_speed(const PaceParams& p, const PaceState& s) noexcept {
+  return std::max(p.least_u_per_s, p.share * s.u_per_s);
+}
+
+}  // namespace hb::haptics

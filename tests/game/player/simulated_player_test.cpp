@@ -436,11 +436,26 @@ TEST(SimulatedPlayer, APlayerWhoNeverMisreadsHeadsForTheColouredCylinder) {
 
 // a strategic player who always leads in the open, far from the corridor of
 // (24, -24), watching a ball that heads for the corridor's mouth at speed_u_per_s
-PlayMode mode_after(SimulatedPlayer& player, double speed_u_per_s, int ticks) {
+// the robot's icon as drawn under VHC: from scale0, changing by per_tick
+struct RobotIcon {
+  bool visible = false;
+  double scale0 = 0.0;
+  double per_tick = 0.0;
+};
+
+// the mode after `ticks` in the open of a game whose mechanism was explained,
+// the ball going the player's way at `speed_u_per_s`, nothing felt
+PlayMode mode_after(SimulatedPlayer& player, double speed_u_per_s, int ticks, RobotIcon icon = {}) {
   GameView v = level_view({-20.0, 20.0}, {24.0, -24.0});
   v.roles_explained = true;
   v.ball_velocity_u_per_s = Eigen::Vector2d(1.0, -1.0).normalized() * speed_u_per_s;
-  run(player, v, ticks, {-20.0, 20.0}, 0.0);
+  v.icons_visible = icon.visible;
+  for (int t = 0; t < ticks; ++t) {
+    v.icon_robot_scale = icon.scale0 + icon.per_tick * t;
+    player.observe(v);
+    player.read_position_u(t);
+    player.write_force_N({0.0, 0.0, 0.0});
+  }
   return player.state().mode;
 }
 
@@ -459,22 +474,6 @@ TEST(SimulatedPlayer, InTheOpenABallSlowerThanItsOwnPaceMakesItPushToTakeControl
   EXPECT_EQ(mode_after(used, 3.5, 2000), PlayMode::kSteer);
 }
 
-// the mode after `ticks` in the open with the ball going the player's way at
-// 2 u/s and the robot's icon drawn at `scale0`, changing by `per_tick`
-PlayMode mode_with_icon(SimulatedPlayer& player, double scale0, double per_tick, int ticks) {
-  GameView v = level_view({-20.0, 20.0}, {24.0, -24.0});
-  v.roles_explained = true;
-  v.ball_velocity_u_per_s = Eigen::Vector2d(1.0, -1.0).normalized() * 2.0;
-  v.icons_visible = true;
-  for (int t = 0; t < ticks; ++t) {
-    v.icon_robot_scale = scale0 + per_tick * t;
-    player.observe(v);
-    player.read_position_u(t);
-    player.write_force_N({0.0, 0.0, 0.0});
-  }
-  return player.state().mode;
-}
-
 // VHC's icons as the players were told (L490-515): the robot's icon the
 // larger means the robot leads, and a player who wants the lead pushes
 // although the ball goes its way; an icon that shrinks is a robot giving the
@@ -484,11 +483,11 @@ TEST(SimulatedPlayer, ARobotIconThatShrinksSaysTheRobotGivesUpTheLead) {
   p.takeover_probability = 1.0;
   p.fight_patience_s = 60.0;
   SimulatedPlayer none(p, kMPerU, kDt_s, {-20.0, 20.0});
-  EXPECT_EQ(mode_with_icon(none, 0.1, 0.0, 2000), PlayMode::kSteer);
+  EXPECT_EQ(mode_after(none, 2.0, 2000, {true, 0.1, 0.0}), PlayMode::kSteer);
   SimulatedPlayer large(p, kMPerU, kDt_s, {-20.0, 20.0});
-  EXPECT_EQ(mode_with_icon(large, 0.9, 0.0, 2000), PlayMode::kTakeOver);
+  EXPECT_EQ(mode_after(large, 2.0, 2000, {true, 0.9, 0.0}), PlayMode::kTakeOver);
   SimulatedPlayer shrinking(p, kMPerU, kDt_s, {-20.0, 20.0});
-  EXPECT_EQ(mode_with_icon(shrinking, 0.9, -1e-4, 2000), PlayMode::kSteer);
+  EXPECT_EQ(mode_after(shrinking, 2.0, 2000, {true, 0.9, -1e-4}), PlayMode::kSteer);
 }
 
 // the next block's player starts where the last one's learning ended: the

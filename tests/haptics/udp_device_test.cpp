@@ -267,8 +267,16 @@ TEST(UdpDevice, AnswersBeforeTheServoWroteWithNoForceYet) {
   EXPECT_EQ(device.state(), DeviceState::kLive);
 }
 
+// a device whose silence timeout no wait of a loaded machine reaches: the
+// tests of the forces' contents, whose servo may be scheduled late
+UdpDeviceParams patient_device() {
+  UdpDeviceParams p = test_device();
+  p.timeout_ns = 10'000'000'000;
+  return p;
+}
+
 TEST(UdpDevice, PositionsArriveMappedAndForcesComeBackWithTheirSequenceAndTick) {
-  UdpDevice device(test_device());
+  UdpDevice device(patient_device());
   device.start();
   TestClient client(device.port());
   RealtimeLoop servo(servo_params());
@@ -280,6 +288,8 @@ TEST(UdpDevice, PositionsArriveMappedAndForcesComeBackWithTheirSequenceAndTick) 
     servo_tick.store(tick, std::memory_order_relaxed);
     return true;
   });
+  // how soon the servo thread first runs is the scheduler's
+  ASSERT_TRUE(eventually([&] { return servo_tick.load() >= 0; }));
   // positions sent, by sequence number; a reply echoes the one its force was computed from
   std::map<std::uint64_t, Eigen::Vector3d> sent;
   int matched = 0;
@@ -291,9 +301,10 @@ TEST(UdpDevice, PositionsArriveMappedAndForcesComeBackWithTheirSequenceAndTick) 
     client.send_position(seq, mm);
     const std::optional<pr::ForcePacket> f = client.receive();
     ASSERT_TRUE(f) << "no reply to " << seq;
-    // how soon the servo thread first runs is the scheduler's: every reply
-    // after the servo read the first position carries a force
-    if (seq == 1) ASSERT_TRUE(eventually([&] { return sequence_read.load() >= 1; }));
+    // every reply after the servo read the first position carries a force
+    if (seq == 1) {
+      ASSERT_TRUE(eventually([&] { return sequence_read.load() >= 1; }));
+    }
     if (f->flags != 0) continue;  // the servo had not written yet
     ASSERT_TRUE(sent.count(f->sequence_echo)) << f->sequence_echo;
     ASSERT_LE(f->sequence_echo, seq);
@@ -395,7 +406,7 @@ TEST(UdpDevice, DropsAndCountsBadDatagramsAndTheServoKeepsTheLastGoodPosition) {
 
 // the servo thread of the real loop reads while bad datagrams arrive between good ones
 TEST(UdpDevice, ForcesStayThoseOfGoodPositionsWhileBadDatagramsArriveBetweenThem) {
-  UdpDevice device(test_device());
+  UdpDevice device(patient_device());
   device.start();
   TestClient client(device.port());
   RealtimeLoop servo(servo_params());
@@ -403,6 +414,7 @@ TEST(UdpDevice, ForcesStayThoseOfGoodPositionsWhileBadDatagramsArriveBetweenThem
   std::atomic<std::int64_t> max_read_nu{0};
   std::atomic<bool> read_non_finite{false};
   std::atomic<std::uint64_t> sequence_read{0};
+  std::atomic<bool> servo_running{false};
   servo.start([&](std::int64_t tick) {
     const Eigen::Vector2d hip_u = device.read_position_u(tick);
     if (!hip_u.allFinite()) read_non_finite.store(true, std::memory_order_relaxed);
@@ -412,8 +424,10 @@ TEST(UdpDevice, ForcesStayThoseOfGoodPositionsWhileBadDatagramsArriveBetweenThem
     }
     device.write_force_N(spring_force(hip_u));
     sequence_read.store(device.last_sequence_read(), std::memory_order_relaxed);
+    servo_running.store(true, std::memory_order_relaxed);
     return true;
   });
+  ASSERT_TRUE(eventually([&] { return servo_running.load(); }));
   std::map<std::uint64_t, Eigen::Vector3d> good;
   std::uint64_t seq = 0;
   int matched = 0;
@@ -448,7 +462,9 @@ TEST(UdpDevice, ForcesStayThoseOfGoodPositionsWhileBadDatagramsArriveBetweenThem
     ASSERT_TRUE(f) << "no reply to " << seq;
     ASSERT_TRUE(std::isfinite(f->fx_N) && std::isfinite(f->fz_N)) << seq;
     // the first good position is number 2; see the test above
-    if (i == 0) ASSERT_TRUE(eventually([&] { return sequence_read.load() >= 2; }));
+    if (i == 0) {
+      ASSERT_TRUE(eventually([&] { return sequence_read.load() >= 2; }));
+    }
     if (f->flags != 0) continue;  // the servo had not written yet
     // every force is the spring of a good position, never of a dropped one
     ASSERT_TRUE(good.count(f->sequence_echo)) << f->sequence_echo;

@@ -126,7 +126,7 @@ Device simulated_participant(const BlockRun& b, const RunSetup& setup, int part,
 
 // the run's record, and where the part stands in the study
 json part_record(const BlockRun& b, const Part& part, const RunChoices& c, const RunSetup& setup,
-                 const player::Learnt* learnt) {
+                 const player::SimulatedPlayer* player) {
   const Block& k = part.block;
   json r = run_record(c, setup);
   r["experiment"] = {{"design", to_string(b.study.design)},
@@ -137,9 +137,9 @@ json part_record(const BlockRun& b, const Part& part, const RunChoices& c, const
                      {"first_order", k.first_order},
                      {"break_before_s", k.break_before_s},
                      {"break_reason", k.break_reason}};
-  // what the simulated participant brought from its blocks before
-  if (simulated(b.study))
-    r["experiment"]["learnt_before"] = learnt != nullptr ? learnt_json(*learnt) : json(nullptr);
+  // where the simulated participant's learning starts the block: what it
+  // brought from its blocks before, or its subject's priors
+  if (player != nullptr) r["experiment"]["learnt_before"] = learnt_json(player->learnt());
   if (b.study.realtime) {
     r["experiment"]["stylus"] = b.study.stylus;
     r["experiment"]["part"] = part.number;
@@ -214,7 +214,7 @@ PartOutcome play_part(const BlockRun& b, const Part& part, const BlockCarry& car
   // practice game inside a run uses (haptics::apply_calibration)
   if (k.seeded_by_practice && practice != nullptr)
     haptics::apply_calibration(setup.params.condition.roles, state.roles, *practice);
-  const json record = part_record(b, part, c, setup, carry.learnt);
+  const json record = part_record(b, part, c, setup, player);
   EventLog events(part.base + ".events.jsonl");
   events.write(record);
   PartFiles files;
@@ -303,6 +303,10 @@ BlockResult play_block(const BlockRun& b, const BlockCarry& carry) {
     }
     if (b.study.realtime) done = journal_trials(b);
   }
+  // a real-time block whose trials were all journalled before an interrupt
+  // is played no further: it hands on what it was given (a part's learning
+  // is not journalled, docs/experiments.md)
+  if (!r.learnt && carry.learnt != nullptr && simulated(b.study)) r.learnt = *carry.learnt;
   r.rows = rows_of(b, done);
   if (b.study.realtime && k.collects_practice) r.practice = journal_practice(b);
   r.trials_left = k.trials - static_cast<int>(r.rows.size());

@@ -305,6 +305,7 @@ SimulatedPlayer::SimulatedPlayer(const PlayerParams& subject, double m_per_u, do
   state_.arm = haptics::arm_at_rest(hip_start_u);
   state_.rng = PlayerRandom(subject.play_seed);
   state_.habits.trust = subject.handover_probability;
+  state_.pace.u_per_s = model_.pace.least_u_per_s;
 }
 
 Learnt SimulatedPlayer::learnt() const noexcept {
@@ -447,6 +448,10 @@ Percept SimulatedPlayer::seen() const noexcept {
 // from the ball to the icons for glance_s (a second task on the visual
 // channel, Wickens 2002; thesis L809): meanwhile the board is not watched
 void SimulatedPlayer::notice_cues(const Percept& s) noexcept {
+  // a robot icon that shrinks is a robot giving the lead up (the icons
+  // change smoothly with the transition, L490-515); judged every tick
+  state_.robot_icon_shrinking = s.icons_visible && s.icon_robot_scale < state_.icon_robot_seen;
+  state_.icon_robot_seen = s.icon_robot_scale;
   const bool vibrating = s.vibration_N > kVibrationFelt_N;
   const bool buzz = vibrating && !state_.vibrating;
   state_.vibrating = vibrating;
@@ -540,11 +545,8 @@ PlayMode SimulatedPlayer::choose_mode(const Percept& s) noexcept {
   learn_pace(s, wants_lead);
   // the cues (VHC) saying the robot leads: a lead not followed, a relaxed
   // hand relieved
-  // a robot icon that shrinks is a robot giving the lead up (the icons
-  // change smoothly with the transition, L490-515)
-  const bool shrinking = s.icons_visible && s.icon_robot_scale < state_.icon_robot_seen;
-  state_.icon_robot_seen = s.icon_robot_scale;
-  const bool robot_signalled = cues_say_robot_leads(s, state_.vibrating, shrinking);
+  const bool robot_signalled =
+      cues_say_robot_leads(s, state_.vibrating, state_.robot_icon_shrinking);
   const bool satisfied = my_way && !robot_signalled;
   if (wants_lead) return haptics::lead(model_.habits, state_.habits, strategic, satisfied);
   return haptics::relax(model_.habits, state_.habits, my_way || robot_signalled, strategic,

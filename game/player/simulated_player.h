@@ -169,8 +169,9 @@ struct PlayerState {
   int mistaken_ticks = 0;
   Eigen::Vector2d wrong_target_u{0.0, 0.0};
   double noticed_icon_robot = 0.0;
-  // the robot's icon as seen the tick before (is it shrinking?)
+  // the robot's icon as seen the tick before, and whether it shrank since
   double icon_robot_seen = 0.0;
+  bool robot_icon_shrinking = false;
   bool vibrating = false;
   double vibration_N = 0.0;
   // the motor noise and the per-approach decisions

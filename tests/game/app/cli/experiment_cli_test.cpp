@@ -94,8 +94,9 @@ TEST(ExperimentCli, AStudyKilledAtARandomMomentResumesToTheSameTrials) {
 }
 
 // what a simulated participant learnt in one block (its trust, its pace) is
-// where it starts the next: each block's record says what it brought, and
-// that is what the block before kept with its rows
+// where it starts the next: each block's record says where the player's
+// learning stood as the block began (the subject's priors for the first),
+// and that is what the block before kept with its rows
 TEST(ExperimentCli, AParticipantTakesWhatItLearntIntoItsNextBlock) {
   const auto dir = fresh_dir("exp2_learnt");
   const Result r =
@@ -107,21 +108,26 @@ TEST(ExperimentCli, AParticipantTakesWhatItLearntIntoItsNextBlock) {
   }
   std::sort(events.begin(), events.end());
   ASSERT_EQ(events.size(), 7u);
-  nlohmann::json before;  // the first block brings nothing
+  const auto manifest = nlohmann::json::parse(read_file(dir / "s" / "manifest.json"));
+  const nlohmann::json& subject = manifest["participants"][0]["player"];
+  nlohmann::json before = {
+      {"trust", subject["handover_probability"]}, {"pace_u_per_s", 1.5}, {"shortcut_scale", 1.0}};
   int changed = 0;
   for (const auto& path : events) {
     const std::string text = read_file(path);
     const auto record = nlohmann::json::parse(text.substr(0, text.find('\n')));
+    ASSERT_TRUE(record["experiment"].contains("learnt_before")) << path;
     EXPECT_EQ(record["experiment"]["learnt_before"], before) << path;
     std::string rows = path.string();
     rows.replace(rows.size() - std::string(".events.jsonl").size(), std::string::npos,
                  ".rows.json");
-    const nlohmann::json after = nlohmann::json::parse(read_file(rows))["learnt"];
-    ASSERT_TRUE(after["trust"].is_number()) << rows;
-    if (after != before) ++changed;
-    before = after;
+    const auto saved = nlohmann::json::parse(read_file(rows));
+    ASSERT_TRUE(saved.contains("learnt")) << rows;
+    if (saved["learnt"] != before) ++changed;
+    before = saved["learnt"];
   }
-  EXPECT_GE(changed, 6) << "a block in which the participant learnt nothing";
+  // the participant learns in nearly every block
+  EXPECT_GE(changed, 6) << "blocks in which the participant learnt nothing";
   std::filesystem::remove_all(dir);
 }
 

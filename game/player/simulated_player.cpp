@@ -519,7 +519,8 @@ bool cues_say_robot_leads(const Percept& s, bool vibrating, bool robot_shrinking
 }  // namespace
 
 // the pace: the ball's speed toward the aim in the open while the player
-// leads and the ball heads its way (more toward the aim than across),
+// means to lead (it cannot tell who does) and the ball heads its way (more
+// toward the aim than across),
 // averaged over kPaceMemory_s of such play
 void SimulatedPlayer::learn_pace(const Percept& s, bool leading) noexcept {
   if (s.zone != PlayZone::kOpen || !leading) return;

@@ -511,7 +511,8 @@ bool going_my_way(const Percept& s, double least_u_per_s) noexcept {
 }
 
 // what the cues say (VHC, explained to the players of experiment II): the
-// robot's icon the larger, or the hand vibrating, means the robot leads
+// robot's icon the larger and not shrinking, or the hand vibrating, means
+// the robot leads
 bool cues_say_robot_leads(const Percept& s, bool vibrating, bool robot_shrinking) noexcept {
   return (s.icons_visible && s.icon_robot_scale > 0.5 && !robot_shrinking) || vibrating;
 }
@@ -520,8 +521,7 @@ bool cues_say_robot_leads(const Percept& s, bool vibrating, bool robot_shrinking
 
 // the pace: the ball's speed toward the aim in the open while the player
 // means to lead (it cannot tell who does) and the ball heads its way (more
-// toward the aim than across),
-// averaged over kPaceMemory_s of such play
+// toward the aim than across), averaged over kPaceMemory_s of such play
 void SimulatedPlayer::learn_pace(const Percept& s, bool leading) noexcept {
   if (s.zone != PlayZone::kOpen || !leading) return;
   haptics::learn_pace(model_.pace, state_.pace, heading_of(s));

@@ -136,7 +136,5 @@ role_figure_blocks <- function(study, o, path, tmp) {
                states_by_trial_figure(study, tmp))
   if (dir.exists(o$input)) figs <- c(figs, list(exchange_positions_figure(o$input, study, tmp)))
   if (nzchar(o$log)) figs <- c(figs, list(force_state_figure(o$log, tmp)))
-  figs <- Filter(Negate(is.null), figs)
-  if (length(figs) == 0) return(list())
-  c(list(block_heading("Role exchange patterns", 2)), figs)
+  Filter(Negate(is.null), figs)
 }

@@ -11,7 +11,7 @@ analysis_dir <- local({
   dirname(normalizePath(sub("^--file=", "", arg[1])))
 })
 for (f in c("input.R", "stats.R", "measures.R", "tables.R", "render.R", "figures.R", "figures_runs.R",
-            "questionnaire.R", "sections.R")) {
+            "exchange_tables.R", "questionnaire.R", "sections.R")) {
   source(file.path(analysis_dir, f))
 }
 

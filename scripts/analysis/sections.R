@@ -1,6 +1,7 @@
 # The report's sections: the input, the tests of each thesis group of
 # measures (with the outlier rule as the run chose it, then the other way),
-# the outliers, the role-exchange figures and the questionnaires.
+# the outliers, the role exchanges' tables and figures, the force felt and
+# the questionnaires.
 
 analysis_method <- function(design) if (identical(design, "exp1")) "ttest" else "anova"
 
@@ -133,6 +134,13 @@ write_csv_tables <- function(study, main, other, rule, tmp) {
   write_table_csv(descriptive_csv(main, study$measures), file.path(dir, "descriptives.csv"))
 }
 
+# the role exchanges' tables (where, and the share by trial), then their figures
+role_exchange_blocks <- function(study, tables, o, path, tmp) {
+  items <- c(exchange_table_blocks(tables), role_figure_blocks(study, o, path, tmp))
+  if (length(items) == 0) return(list())
+  c(list(block_heading("Role exchange patterns", 2)), items)
+}
+
 build_report <- function(study, responses, o, path, tmp) {
   rule <- o$outliers
   main <- analyse_all(study, rule)
@@ -145,8 +153,10 @@ build_report <- function(study, responses, o, path, tmp) {
   blocks <- c(blocks, list(block_heading("Subjects left out", 2), block_list(left)))
   blocks <- c(blocks, measure_sections(study, main, other, rule, tmp))
   blocks <- c(blocks, outlier_blocks(if (rule) main else other, study, rule))
-  blocks <- c(blocks, role_figure_blocks(study, o, path, tmp))
+  tables <- exchange_tables(study)
+  blocks <- c(blocks, role_exchange_blocks(study, tables, o, path, tmp), felt_force_blocks(tables))
   write_csv_tables(study, main, other, rule, tmp)
+  write_exchange_csv(tables, file.path(tmp, "tables"))
   if (!is.null(responses)) blocks <- c(blocks, questionnaire_blocks(responses, study, tmp))
   write_markdown(blocks, file.path(tmp, "report.md"))
   write_html(blocks, file.path(tmp, "report.html"), tmp, "hapticboard analysis report")

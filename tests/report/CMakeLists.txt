@@ -1,6 +1,6 @@
 # the analysis report and the questionnaires (docs/report.md "Tests"): each
 # case of report_test.sh is one ctest entry, label report
-set(HB_REPORT_CASES exp2 exp1 textbook outliers compressed_log questionnaire missing_condition
+set(HB_REPORT_CASES exp2 exp1 textbook outliers exchange_tables compressed_log questionnaire missing_condition
     subject_without_rows bad_input print installed)
 foreach(case ${HB_REPORT_CASES})
   add_test(NAME report.${case}

@@ -121,6 +121,50 @@ PY
   grep -q 'The outlier rule replaced 2 of 24 values' "$out/report.md" || fail "count not reported"
 }
 
+# by hand (data/exchanges.csv, 3 subjects x EC, RE, VHC x 2 evaluation
+# trials, and one RE practice trial of 100 takeovers and 9 N that must not
+# count; EC's 5 of everything must not count in the places either). RE
+# took: outside sum(s + t) = 21, at an entrance sum(t) = 9, in a pit 1;
+# handed: outside 6 x 1, at an entrance sum(s) x 2 = 12, at an exit 6 x 2.
+# VHC took outside sum(2 s) x 2 = 24, handed outside sum(t) x 3 = 9. Share:
+# RE (0.1 + 0.2 + 0.3) / 3 and (0.4 + 0.5 + 0.6) / 3; VHC 0.3 and
+# (0 + 0.3 + 0.6) / 3. Largest forces: RE 4.5, 4.5, 3.9, 3.9, 4.0, 4.0 (4.0
+# is not above 4 N): 2 of 6, mean 24.8 / 6; VHC 5, 5, 2, 2, 6, 1: 3 of 6.
+case_exchange_tables() {
+  local out="$work/report_exchanges"
+  rm -rf "$out"
+  "$bin" report "$data/exchanges.csv" --measures completion_time_s --out "$out" 2>/dev/null
+  python3 - "$out/tables" <<'PY'
+import csv, sys
+t = sys.argv[1]
+def rows(name):
+    return list(csv.DictReader(open(f"{t}/{name}")))
+places = {(r["condition"], r["initiative"]): [int(r[k]) for k in ("outside", "at_entrance", "at_exit", "in_pit", "all")]
+          for r in rows("exchange_places.csv")}
+want = {("RE", "took control"): [21, 9, 0, 1, 31], ("RE", "handed over control"): [6, 12, 12, 0, 30],
+        ("VHC", "took control"): [24, 0, 0, 0, 24], ("VHC", "handed over control"): [9, 0, 0, 0, 9]}
+if places != want:
+    sys.exit(f"places: {places}, by hand {want}")
+share = {r["condition"]: (float(r["trial_1"]), float(r["trial_2"])) for r in rows("control_share_by_trial.csv")}
+for c, w in {"RE": (0.2, 0.5), "VHC": (0.3, 0.3)}.items():
+    if c not in share or any(abs(g - x) > 1e-9 for g, x in zip(share[c], w)):
+        sys.exit(f"share {c}: {share.get(c)}, by hand {w}")
+if set(share) != {"RE", "VHC"}:
+    sys.exit(f"share has conditions {sorted(share)}, not RE and VHC")
+force = {r["condition"]: r for r in rows("felt_force.csv")}
+want = {"EC": (6, 0, 0.0, 3.0, 3.0, 2.5), "RE": (6, 2, 100 / 3, 4.5, 24.8 / 6, 2.0),
+        "VHC": (6, 3, 50.0, 6.0, 3.5, 1.5)}
+for c, w in want.items():
+    r = force[c]
+    got = (int(r["trials"]), int(r["above_4_N"]), float(r["above_4_N_percent"]), float(r["largest_max_N"]),
+           float(r["mean_max_N"]), float(r["mean_p95_N"]))
+    if got[:2] != w[:2] or any(abs(g - x) > 1e-9 for g, x in zip(got[2:], w[2:])):
+        sys.exit(f"felt force {c}: {got}, by hand {w}")
+PY
+  grep -q '^## Force felt at the stylus' "$out/report.md" || fail "no force felt section"
+  grep -q '| RE | took control | 21 | 9 | 0 | 1 | 31 |' "$out/report.md" || fail "report.md's places row differs"
+}
+
 # Figure 3.5 from a run's log in each format: the .csv.zst, .h5 and .delta.h5
 # are decoded by the program's own reader, so the figure is the .csv's, byte for byte
 case_compressed_log() {

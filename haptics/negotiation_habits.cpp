@@ -16,6 +16,10 @@ void learn_trust(const HabitParams& p, HabitState& s, bool relieved) noexcept {
 
 void begin_approach(const HabitParams& p, HabitState& s) noexcept {
   if (s.relaxed_here && !s.relax_failed) learn_trust(p, s, true);
+  // a giving way cut short by the partner moving the ball on: it showed a
+  // partner that took the lead (cut short before anything moved, it showed
+  // nothing yet)
+  if (s.giving_way_ticks > 0 && s.partner_moved) learn_trust(p, s, true);
   s.relaxed_here = false;
   s.relax_failed = false;
   s.relaxed_ticks = 0;

@@ -42,7 +42,8 @@ struct HabitState {
 };
 
 // a new approach (the task's zone changed): a relaxed approach that was not
-// given up taught that relaxing relieves; every count starts again
+// given up taught that relaxing relieves, and so did a giving way during which
+// the partner moved things; every count starts again
 void begin_approach(const HabitParams& params, HabitState& state) noexcept;
 
 // giving way after a fight that brought nothing: true while it lasts, which

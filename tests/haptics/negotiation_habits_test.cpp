@@ -31,6 +31,26 @@ TEST(NegotiationHabits, ALeadNotFollowedIsPushedAfterTheReactionTimeAndGivenUpAf
   EXPECT_DOUBLE_EQ(s.trust, 0.6 + 0.25 * 0.4);
 }
 
+// the partner moves the ball into a new approach before the giving way has
+// counted down: what it showed (a partner that took the lead) is still learnt;
+// cut short before anything moved, it teaches nothing
+TEST(NegotiationHabits, AGivingWayCutShortByANewApproachStillTeachesWhatItShowed) {
+  const HabitParams p = habits();
+  HabitState s;
+  s.trust = 0.6;
+  for (int t = 0; t <= 1000; ++t) lead(p, s, true, false);
+  for (int t = 0; t < 50; ++t) EXPECT_TRUE(giving_way(p, s, true));
+  begin_approach(p, s);
+  EXPECT_DOUBLE_EQ(s.trust, 0.6 + 0.25 * 0.4);
+  EXPECT_FALSE(giving_way(p, s, false));
+  HabitState still;
+  still.trust = 0.6;
+  for (int t = 0; t <= 1000; ++t) lead(p, still, true, false);
+  for (int t = 0; t < 50; ++t) EXPECT_TRUE(giving_way(p, still, false));
+  begin_approach(p, still);
+  EXPECT_DOUBLE_EQ(still.trust, 0.6);
+}
+
 TEST(NegotiationHabits, GivingWayToNobodyLowersTheTrustUntilItFightsOn) {
   const HabitParams p = habits();
   HabitState s;

@@ -49,6 +49,10 @@ struct ArmState {
 // an arm at rest with its fingertip at p
 ArmState arm_at_rest(const Eigen::Vector2d& p_u) noexcept;
 
+// the minimum-jerk filter, integrated explicitly one tick at a time, is
+// stable for a time to go above about 6.2 ticks; arms are refused below this
+constexpr double kMinTimeToGoTicks = 8.0;
+
 // One step of the minimum-jerk filter toward `goal_N` (the feedback form of
 // Hoff and Arbib 1993 with a constant time to go T: jerk = 60/T^3 (goal - f)
 // - 36/T^2 f' - 9/T f''): a step of the goal is followed with a bell-shaped

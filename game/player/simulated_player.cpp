@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 
 #include "haptics/polygon.h"
 #include "haptics/segment.h"
@@ -29,13 +31,14 @@ constexpr double kHalfWayShare = 0.585;
 // cruise force until the robot yields, not straight to its maximum, so that
 // the HIP is no farther from NIP than the takeover needs
 constexpr double kEscalation_N_per_s = 3.0;
-// choice: a ball slower than this while far from the aim is stuck (on a
-// cylinder of the original game, which the view does not show); after
-// kStuck_s the player pushes sideways for kDetour_s to slide around it
+// choice: a ball slower than this while far from the aim is stuck (against
+// something the player has no planned route round: route() plans one round
+// the original game's cylinders when the view shows them); after kStuck_s
+// the player pushes sideways for kDetour_s to slide around it
 constexpr double kStuckSpeed_u_per_s = 0.3;
 constexpr double kStuckDistance_u = 8.0;
-constexpr int kStuckTicks = 700;
-constexpr int kDetourTicks = 1500;
+constexpr double kStuck_s = 0.7;
+constexpr double kDetour_s = 1.5;
 // choice: after a fall a player keeps at least this far from the pits, with
 // at least this gain, until its target changes (it learnt; no second fall
 // at the same spot in a row)
@@ -96,13 +99,13 @@ bool in_corridor(const Eigen::Vector2d& ball, const Eigen::Vector2d& target,
 void perceive_modified(const PlayerParams& p, const GameView& v, const OwnRoute& r,
                        const Eigen::Vector2d& target_u, Percept& out) noexcept {
   const Eigen::Vector2d next = r.has_mouth ? r.mouth_u : target_u;
+  out.mouth_u = next;
   if (r.leaving && in_corridor(v.ball_u, r.left_target_u, r.left_mouth_u)) {
     out.leg = 2;
     out.aim_u = cut_toward(v.ball_u, r.left_mouth_u, next, p.corner_cut_u);
     out.zone = PlayZone::kHandover;
     return;
   }
-  out.mouth_u = next;
   if (!r.has_mouth || in_corridor(v.ball_u, target_u, r.mouth_u)) {
     out.leg = 1;
     out.aim_u = target_u;
@@ -164,6 +167,11 @@ PlayerModel make_player_model(const PlayerParams& params, double m_per_u, double
   m.haptic_delay_ticks = delay_ticks(params.haptic_delay_s, dt_s);
   m.command_alpha = 1.0 - std::exp(-2.0 * std::numbers::pi * params.bandwidth_Hz * dt_s);
   m.arm = arm_params(m.params);
+  if (!(m.arm.fall_time_s >= haptics::kMinTimeToGoTicks * dt_s)) {
+    throw std::invalid_argument("simulated player: bandwidth_Hz " +
+                                std::to_string(params.bandwidth_Hz) +
+                                " lets go faster than the arm's filter can follow at this tick");
+  }
   m.escalation_N_per_tick = kEscalation_N_per_s * dt_s;
   // a first-order filter y += a (x - y) of unit white noise has variance
   // a / (2 - a): scaling its input by sqrt((2 - a) / a) makes it unit variance
@@ -174,6 +182,8 @@ PlayerModel make_player_model(const PlayerParams& params, double m_per_u, double
   m.habits.reaction_ticks = m.delay_ticks;
   m.habits.trust_learning = params.trust_learning;
   m.recheck_ticks = static_cast<int>(std::lround(params.recheck_s / dt_s));
+  m.stuck_ticks = static_cast<int>(std::lround(kStuck_s / dt_s));
+  m.detour_ticks = static_cast<int>(std::lround(kDetour_s / dt_s));
   m.vibration_alpha = 1.0 - std::exp(-dt_s / kVibrationEnvelope_s);
   m.pace = haptics::pace_params(kPaceShare, kProgress_u_per_s, kPaceMemory_s, dt_s);
   m.workspace_half_u = limits.workspace_half_mm * 1e-3 / m_per_u;
@@ -319,7 +329,8 @@ void SimulatedPlayer::carry_over(const Learnt& learnt) noexcept {
 }
 
 void SimulatedPlayer::observe(const GameView& view) noexcept {
-  // the pits do not move; copy them only when the layout changes
+  // the pits do not move and a player plays one level (a block makes its
+  // own player): they are copied at the first view, or when their count changes
   if (view.pit_count != pit_count_) {
     pit_count_ = std::clamp(view.pit_count, 0, kViewMaxPits);
     std::copy_n(view.pits.begin(), pit_count_, pits_.begin());
@@ -398,11 +409,11 @@ void SimulatedPlayer::route(const GameView& view, const Eigen::Vector2d& target_
                             Percept& now) noexcept {
   if (view.countdown_game || view.obstacle_count == 0) return;
   if (!route_planned_ || target_u != planned_target_u_) {
-    int goal = -1;
-    for (int i = 0; i < view.obstacle_count; ++i) {
-      if ((view.obstacles[static_cast<std::size_t>(i)].centre_u - target_u).norm() < 1e-6) goal = i;
-    }
     const auto count = static_cast<std::size_t>(std::min(view.obstacle_count, kViewMaxObstacles));
+    int goal = -1;
+    for (std::size_t i = 0; i < count; ++i) {
+      if ((view.obstacles[i].centre_u - target_u).norm() < 1e-6) goal = static_cast<int>(i);
+    }
     planner_.plan_from({Eigen::Vector2d(view.board_half_width_u, view.board_half_depth_u),
                         view.ball_radius_u, std::span(view.obstacles.data(), count), goal},
                        view.ball_u);
@@ -604,8 +615,8 @@ Eigen::Vector2d SimulatedPlayer::detour_N(const Percept& s) noexcept {
   const bool slow = s.ball_velocity_u_per_s.norm() < kStuckSpeed_u_per_s;
   const bool lost = far && slow && state_.mode != PlayMode::kRelax && !planner_.planned();
   state_.stuck_ticks = lost ? state_.stuck_ticks + 1 : 0;
-  if (state_.stuck_ticks > kStuckTicks && state_.detour_ticks == 0) {
-    state_.detour_ticks = kDetourTicks;
+  if (state_.stuck_ticks > model_.stuck_ticks && state_.detour_ticks == 0) {
+    state_.detour_ticks = model_.detour_ticks;
     state_.detour_sign = state_.rng.uniform() < 0.5 ? -1.0 : 1.0;
   }
   if (state_.detour_ticks == 0) return {0.0, 0.0};

@@ -124,6 +124,8 @@ struct PlayerModel {
   haptics::HabitParams habits;
   int glance_ticks = 300;
   int recheck_ticks = 2000;
+  int stuck_ticks = 700;         // a ball stuck this long sends the player round it
+  int detour_ticks = 1500;       // for this long
   double vibration_alpha = 0.0;  // the envelope's low-pass weight per tick
   haptics::PaceParams pace;      // the pace it wants the ball to keep
   Eigen::Vector2d workspace_half_u{40.0, 40.0};

@@ -251,7 +251,10 @@ TEST(SimulatedPlayer, ACarelessPlayerLeavesForTheNextCorridorAcrossThePit) {
     SCOPED_TRACE(shortcut);
     EXPECT_GT(f.y(), 0.0);
     if (shortcut > 0.0) {
-      EXPECT_LT(std::abs(f.x()), 0.3 * f.norm());  // straight for the next mouth
+      // straight for the next mouth (about (14, 14): a little toward -x), not
+      // for the target's centre (24, 24), which lies toward +x
+      EXPECT_LT(f.x(), 0.0);
+      EXPECT_GT(f.x(), -0.3 * f.norm());
     } else {
       EXPECT_LT(f.x(), -0.5 * f.norm());  // back out by the mouth
     }
@@ -268,6 +271,17 @@ TEST(SimulatedPlayer, StillPushesAwayFromAPitWhileRelaxed) {
   run(player, v, 500, {0.0, 0.0}, 0.45);
   EXPECT_TRUE(player.state().avoiding);
   EXPECT_LT(player.state().voluntary_N.x(), -0.1);
+}
+
+// the population's fastest arm (6 Hz) is accepted; one whose letting go
+// would outrun the minimum-jerk filter at 1 kHz (about 10 Hz) is refused
+TEST(SimulatedPlayer, AnArmTooFastForTheTickIsRefused) {
+  PlayerParams p = draw_subject(Persona::kExpert, 1);
+  p.bandwidth_Hz = 6.0;
+  EXPECT_NO_THROW(make_player_model(p, kMPerU, kDt_s, DeviceLimits{}));
+  p.bandwidth_Hz = 10.0;
+  EXPECT_THROW(make_player_model(p, kMPerU, kDt_s, DeviceLimits{}), std::invalid_argument);
+  EXPECT_NO_THROW(make_player_model(p, kMPerU, 0.0005, DeviceLimits{}));
 }
 
 TEST(SimulatedPlayer, MotorNoiseGrowsWithTheCommand) {
@@ -510,6 +524,13 @@ TEST(SimulatedPlayer, APlayerCarriedOverStartsFromWhatTheLastOneLearnt) {
   EXPECT_EQ(next.learnt().trust, learnt.trust);
   EXPECT_EQ(mode_after(next, 2.0, 2000), PlayMode::kTakeOver);
   EXPECT_EQ(mode_after(fresh, 2.0, 2000), PlayMode::kSteer);
+  // every field is carried, none left at the subject's prior
+  SimulatedPlayer other(p, kMPerU, kDt_s, {-20.0, 20.0});
+  other.carry_over(Learnt{0.1, 4.0, 0.25});
+  EXPECT_EQ(other.learnt().trust, 0.1);
+  EXPECT_EQ(other.learnt().pace_u_per_s, 4.0);
+  EXPECT_EQ(other.learnt().shortcut_scale, 0.25);
+  EXPECT_NE(p.handover_probability, 0.1);
 }
 
 }  // namespace

@@ -3,7 +3,8 @@
 # took and handed over control (the counts behind thesis Figure 3.22,
 # L659, L699), the human's share of control trial by trial (Figure 3.23,
 # L706), and the force felt at the stylus against the device's 0-4 N
-# (L222, L801). No tests: counts, means and maxima of the evaluation trials.
+# (L222, L801). No statistical tests: counts, means and maxima of the
+# evaluation trials.
 
 kPlaces <- c(outside = "outside", at_entrance = "at an entrance", at_exit = "at an exit",
              in_pit = "in a pit")
@@ -50,11 +51,13 @@ felt_force_table <- function(study) {
   d <- trial_values(study, cols)
   if (nrow(d) == 0) return(NULL)
   do.call(rbind, lapply(order_conditions(unique(d$condition)), function(cond) {
-    x <- d[d$condition == cond, ]
-    above <- sum(x$felt_force_max_N > kDeviceRange_N, na.rm = TRUE)
+    # only trials with a measured force count (none is missing in a
+    # complete study)
+    x <- d[d$condition == cond & !is.na(d$felt_force_max_N), ]
+    above <- sum(x$felt_force_max_N > kDeviceRange_N)
     data.frame(condition = cond, trials = nrow(x), above_4_N = above,
-               above_4_N_percent = 100 * above / nrow(x),
-               largest_max_N = max(x$felt_force_max_N, na.rm = TRUE),
+               above_4_N_percent = if (nrow(x) > 0) 100 * above / nrow(x) else NA,
+               largest_max_N = if (nrow(x) > 0) max(x$felt_force_max_N) else NA,
                mean_max_N = mean(x$felt_force_max_N, na.rm = TRUE),
                mean_p95_N = mean(x$felt_force_p95_N, na.rm = TRUE))
   }))

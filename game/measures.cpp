@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "haptics/role_exchange.h"
+#include "haptics/segment.h"
 
 namespace hb::game {
 namespace {
@@ -79,23 +80,25 @@ MeasuresParams make_measures_params(const RulesParams& rules, double dt_s) {
   p.via_points = static_cast<int>(std::min(rules.via_points.size(), std::size_t{kMaxTargets}));
   for (std::size_t i = 0; i < static_cast<std::size_t>(p.via_points); ++i) {
     p.via_entrance_u[i] = rules.via_points[i].entrance_u;
-    p.via_exit_u[i] = rules.via_points[i].exit_u;
   }
-  p.at_distance_u = kAtViaPoint_ball_diameters * 2.0 * rules.ball_radius_u;
+  p.region_reach_u = kPitRegion_ball_diameters * 2.0 * rules.ball_radius_u;
   return p;
 }
 
-PlaceOf place_of(const MeasuresParams& p, const Eigen::Vector2d& ball_u) noexcept {
+PlaceOf place_of(const MeasuresParams& p, const Eigen::Vector2d& ball_u,
+                 const std::array<TargetState, kMaxTargets>& targets) noexcept {
   for (int i = 0; i < p.pits; ++i) {
     const auto k = static_cast<std::size_t>(i);
     if (inside_convex(p.pit_corners_u[k], p.pit_corner_count[k], ball_u)) {
       return {Place::kInPit, i};
     }
   }
-  for (int i = 0; i < p.via_points; ++i) {
+  const int regions = std::min(p.via_points, p.targets);
+  for (int i = 0; i < regions; ++i) {
     const auto k = static_cast<std::size_t>(i);
-    if ((ball_u - p.via_entrance_u[k]).norm() <= p.at_distance_u) return {Place::kAtEntrance, i};
-    if ((ball_u - p.via_exit_u[k]).norm() <= p.at_distance_u) return {Place::kAtExit, i};
+    const double d = haptics::segment_distance(p.via_entrance_u[k], p.target_centre_u[k], ball_u);
+    if (d > p.region_reach_u) continue;
+    return {targets[k] == TargetState::kDone ? Place::kAtExit : Place::kAtEntrance, i};
   }
   return {};
 }
@@ -216,7 +219,7 @@ void TrialMeasurer::add_exchange(const Event& e, const Sample& s) noexcept {
   if (took) ++open_.exchanges_human_takeover;
   if (handed) ++open_.exchanges_human_handover;
   if (!took && !handed) return;
-  const PlaceOf at = place_of(p_, s.ball_u);
+  const PlaceOf at = place_of(p_, s.ball_u, s.game.targets);
   ++open_.control_points_by_place[took ? 0 : 1][static_cast<std::size_t>(at.place)];
   if (open_.control_point_count >= kMaxControlPoints) {
     ++open_.control_points_dropped;

@@ -20,9 +20,11 @@ enum class Place : std::uint8_t { kOutside, kInPit, kAtEntrance, kAtExit };
 
 const char* to_string(Place place) noexcept;
 
-// risk: "at" a corridor's entrance or exit means the ball's centre within
-// this many ball diameters of the via point (the corridor is 7 u wide, L472)
-inline constexpr double kAtViaPoint_ball_diameters = 1.0;
+// risk: a target's pit region is its corridor and the corridor's mouth: the
+// ball's centre within this many ball diameters of the line from the
+// target's entrance via point to the target (the line the game's controller
+// calls the corridor, game/rules.cpp; the corridor is 7 u wide, L472)
+inline constexpr double kPitRegion_ball_diameters = 1.0;
 // the most exchange points a trial keeps; later ones are counted, not kept
 inline constexpr int kMaxControlPoints = 64;
 // the felt-force histogram: 1 mN bins up to 16.384 N (twice the device's
@@ -43,20 +45,22 @@ struct MeasuresParams {
   // one per target in the modified game (via points); 0 in the original
   int via_points = 0;
   std::array<Eigen::Vector2d, kMaxTargets> via_entrance_u{};
-  std::array<Eigen::Vector2d, kMaxTargets> via_exit_u{};
-  double at_distance_u = 3.0;
+  // the pit region's half-width about the entrance-target line
+  double region_reach_u = 3.0;
 };
 
 MeasuresParams make_measures_params(const RulesParams& rules, double dt_s);
 
-// where the ball is: in a pit (index), at a corridor's entrance or exit
-// (target index), or outside (index -1)
+// where the ball is: in a pit (index); in a target's pit region (target
+// index) on its way in (the target not yet done: "entering the pits", L699)
+// or on its way out (the target done: "exiting"); or outside (index -1)
 struct PlaceOf {
   Place place = Place::kOutside;
   int index = -1;
 };
 
-PlaceOf place_of(const MeasuresParams& p, const Eigen::Vector2d& ball_u) noexcept;
+PlaceOf place_of(const MeasuresParams& p, const Eigen::Vector2d& ball_u,
+                 const std::array<TargetState, kMaxTargets>& targets) noexcept;
 
 // a moment the human took control (a human-initiated takeover) or handed it
 // over (a human-initiated handover), and where the ball was

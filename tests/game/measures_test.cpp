@@ -26,8 +26,7 @@ MeasuresParams two_targets() {
   p.pit_corners_u[0] = {Eigen::Vector2d{20, 20}, {24, 20}, {24, 24}, {20, 24}};
   p.via_points = 1;
   p.via_entrance_u[0] = {-10.0, 0.0};
-  p.via_exit_u[0] = {-10.0, 10.0};
-  p.at_distance_u = 3.0;
+  p.region_reach_u = 3.0;
   return p;
 }
 
@@ -152,14 +151,25 @@ TEST(Measures, FeltForcePercentileIsTheNearestRankWithinOneBin) {
   EXPECT_DOUBLE_EQ(m.last().felt_force_max_N, 1.0);
 }
 
-TEST(Measures, PlacesArePitsThenEntrancesAndExitsWithinTheDistance) {
+// target 0's pit region: within 3 u of the line from its entrance (-10, 0)
+// to the target (0, 0); entering while the target is not done, exiting after
+TEST(Measures, PlacesArePitsThenTheRegionOfATargetEnteredOrLeft) {
   const MeasuresParams p = two_targets();
-  EXPECT_EQ(place_of(p, {22.0, 22.0}).place, Place::kInPit);
-  EXPECT_EQ(place_of(p, {22.0, 22.0}).index, 0);
-  EXPECT_EQ(place_of(p, {-8.0, 0.0}).place, Place::kAtEntrance);
-  EXPECT_EQ(place_of(p, {-10.0, 12.9}).place, Place::kAtExit);
-  EXPECT_EQ(place_of(p, {-10.0, 13.1}).place, Place::kOutside);
-  EXPECT_EQ(place_of(p, {19.9, 22.0}).place, Place::kOutside);
+  std::array<TargetState, kMaxTargets> targets{};
+  targets[0] = TargetState::kCurrent;
+  EXPECT_EQ(place_of(p, {22.0, 22.0}, targets).place, Place::kInPit);
+  EXPECT_EQ(place_of(p, {22.0, 22.0}, targets).index, 0);
+  EXPECT_EQ(place_of(p, {-5.0, 2.9}, targets).place, Place::kAtEntrance);
+  EXPECT_EQ(place_of(p, {-5.0, 2.9}, targets).index, 0);
+  EXPECT_EQ(place_of(p, {-12.9, 0.0}, targets).place, Place::kAtEntrance);
+  EXPECT_EQ(place_of(p, {-5.0, 3.1}, targets).place, Place::kOutside);
+  EXPECT_EQ(place_of(p, {-13.1, 0.0}, targets).place, Place::kOutside);
+  EXPECT_EQ(place_of(p, {19.9, 22.0}, targets).place, Place::kOutside);
+  // the same places once the target is done: on the way out
+  targets[0] = TargetState::kDone;
+  EXPECT_EQ(place_of(p, {-5.0, 2.9}, targets).place, Place::kAtExit);
+  EXPECT_EQ(place_of(p, {-12.9, 0.0}, targets).place, Place::kAtExit);
+  EXPECT_EQ(place_of(p, {-5.0, 3.1}, targets).place, Place::kOutside);
 }
 
 TEST(Measures, ExchangesAreCountedByInitiatorWithWhereTheyHappened) {
@@ -170,7 +180,9 @@ TEST(Measures, ExchangesAreCountedByInitiatorWithWhereTheyHappened) {
   e.type = EventType::kRoleExchange;
   e.initiator = static_cast<int>(haptics::RoleInitiator::kHumanTakeover);
   m.add_event(e, s);
-  s = at(1, {-10.0, 9.0}, 0, 0);
+  // target 0 collected, the ball on its way out of target 0's corridor
+  s = at(1, {-9.0, 1.0}, 1, 1);
+  s.game.targets[0] = TargetState::kDone;
   m.add_sample(s);
   e.initiator = static_cast<int>(haptics::RoleInitiator::kHumanHandover);
   m.add_event(e, s);

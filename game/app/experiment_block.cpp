@@ -109,7 +109,10 @@ Device simulated_participant(const BlockRun& b, const RunSetup& setup, int part,
   const ModelParams& m = setup.params.model;
   const std::uint64_t seed = subject_seed(b.study.seed, b.plan.subject);
   player::PlayerParams p = player::draw_subject(b.study.persona, seed);
-  p.play_seed = block_play_seed(seed, b.index);
+  // from the subject's own play seed, which draw_subject salts by persona:
+  // subject i of one persona's study does not share its motor noise and
+  // choices with subject i of another's at the same study seed
+  p.play_seed = block_play_seed(p.play_seed, b.index);
   if (part > 1) {
     std::uint64_t state = p.play_seed ^ static_cast<std::uint64_t>(part);
     p.play_seed = haptics::splitmix64_next(state);

@@ -73,8 +73,8 @@ std::uint64_t subject_seed(std::uint64_t study_seed, int subject) {
   return haptics::splitmix64_next(state);
 }
 
-std::uint64_t block_play_seed(std::uint64_t subject_seed, std::size_t block) {
-  std::uint64_t state = subject_seed ^ (std::uint64_t{0x626c6f636b00} + block);
+std::uint64_t block_play_seed(std::uint64_t play_seed, std::size_t block) {
+  std::uint64_t state = play_seed ^ (std::uint64_t{0x626c6f636b00} + block);
   return haptics::splitmix64_next(state);
 }
 

@@ -61,7 +61,7 @@ std::uint64_t subject_seed(std::uint64_t study_seed, int subject);
 
 // another stream for each block: the participant's motor noise and choices
 // are new in every block, the participant's parameters stay
-std::uint64_t block_play_seed(std::uint64_t subject_seed, std::size_t block);
+std::uint64_t block_play_seed(std::uint64_t play_seed, std::size_t block);
 
 // sNNN
 std::string subject_folder(int subject);

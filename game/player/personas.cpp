@@ -18,7 +18,9 @@ constexpr int kTraitDof = 5;
 const double kTraitScale = std::sqrt((kTraitDof - 2.0) / kTraitDof);
 // a trait is held within +-4 SD (a t with 5 degrees of freedom passes 10 SD
 // about once in 20000 draws): farther out, the parameters' bounds would hold
-// every parameter anyway. 0.4% of a trait's values are held. Choice.
+// every parameter anyway. 0.4% of a trait's values are held, which takes the
+// variance from 1 to 0.956 (SD 0.978: a t of 5 degrees of freedom carries
+// much of its variance in the tails). Choice.
 constexpr double kTraitLimit_sd = 4.0;
 // a region's draw gives up after this many tries (the rarest region, the
 // unaware at 5.5%, fails all of them with probability below 1e-90)

@@ -2,7 +2,7 @@
 // The population of simulated participants: every subject has six latent
 // traits (skill, dominance, trust in the partner, attention, carefulness,
 // vigour), each a standardised Student t with few degrees of freedom (unit
-// variance, heavier tails than a normal, so an occasional subject is far
+// variance before a hold at +-4 SD, 0.96 after it; heavier tails than a normal, so an occasional subject is far
 // out), and every parameter of its player is a function of one or two traits
 // plus its own small spread, held within bounds. A persona is a named region
 // of the trait space (the expert: skill above +1 SD), drawn by conditioning;
@@ -61,7 +61,8 @@ inline constexpr int kTraitCount = 6;
 
 const char* to_string(Trait trait) noexcept;
 
-// one subject's traits, in SDs of the population (mean 0, variance 1)
+// one subject's traits, in SDs of the population (mean 0, variance 1 before
+// the hold at +-4 SD, 0.96 after it)
 struct SubjectTraits {
   std::array<double, kTraitCount> sd{};
 

@@ -23,10 +23,12 @@ thesis_groups <- function(design) {
     return(list(
       list(title = "Task performance", table = c("3.1", "3.2"), figure = "3.20",
            measures = c("completion_time_s", "faults")),
+      # energies and works "normalized with respect to task completion
+      # time" (L552): each trial's total over its completion time
       list(title = "Consumed energy", table = c("3.3", "3.4"), figure = "3.21(a)",
-           measures = c("e_h_N_u", "e_c_N_u", "e_total_N_u")),
+           measures = c("e_h_per_s_N_u_per_s", "e_c_per_s_N_u_per_s", "e_total_per_s_N_u_per_s")),
       list(title = "Work done on the ball", table = c("3.5", "3.6"), figure = "3.21(b)",
-           measures = c("w_h_N_u", "w_c_N_u", "w_total_N_u")),
+           measures = c("w_h_per_s_N_u_per_s", "w_c_per_s_N_u_per_s", "w_total_per_s_N_u_per_s")),
       list(title = "Efficiency", table = c("3.7", "3.8"), figure = "3.24",
            measures = c("eta_h", "eta_c", "eta_total"))))
   }
@@ -40,6 +42,8 @@ kUnitSuffixes <- c(
 kMeasureNames <- c(
   completion_time_s = "Completion time", faults = "Faults", e_h_N_u = "E_H", e_c_N_u = "E_C",
   e_total_N_u = "E_Total", w_h_N_u = "W_H", w_c_N_u = "W_C", w_total_N_u = "W_Total",
+  e_h_per_s_N_u_per_s = "E_H", e_c_per_s_N_u_per_s = "E_C", e_total_per_s_N_u_per_s = "E_Total",
+  w_h_per_s_N_u_per_s = "W_H", w_c_per_s_N_u_per_s = "W_C", w_total_per_s_N_u_per_s = "W_Total",
   eta_h = "eta_H", eta_c = "eta_C", eta_total = "eta_Total", path_deviation_u2 = "Path deviation",
   path_length_u = "Path length", itae_u_s2 = "ITAE", spring_energy_N_u_s = "W (HIP-NIP spring)",
   role_exchanges = "Role exchanges")
@@ -72,10 +76,15 @@ single_design <- function(d, path) {
   designs[1]
 }
 
-# E_Total = E_H + E_C (docs/measures.md; thesis Table 3.3), per trial
+# E_Total = E_H + E_C (docs/measures.md; thesis Table 3.3), per trial, as
+# totals and over the completion time
 add_derived <- function(values) {
   if (all(c("e_h_N_u", "e_c_N_u") %in% names(values)) && !("e_total_N_u" %in% names(values))) {
     values$e_total_N_u <- values$e_h_N_u + values$e_c_N_u
+  }
+  per_s <- c("e_h_per_s_N_u_per_s", "e_c_per_s_N_u_per_s")
+  if (all(per_s %in% names(values)) && !("e_total_per_s_N_u_per_s" %in% names(values))) {
+    values$e_total_per_s_N_u_per_s <- values$e_h_per_s_N_u_per_s + values$e_c_per_s_N_u_per_s
   }
   values
 }

@@ -5,11 +5,25 @@
 
 analysis_method <- function(design) if (identical(design, "exp1")) "ttest" else "anova"
 
+# the measures the thesis's outlier rule was applied to: experiment II's 7
+# "independent quantitative measurements" (L610), not E_Total or the
+# efficiencies; experiment I's analysis has none (§3.3.4); a study of any
+# other design: every measure
+kExp2OutlierMeasures <- c("completion_time_s", "faults", "e_h_N_u", "e_c_N_u", "w_h_N_u",
+                          "w_c_N_u", "w_total_N_u", "e_h_per_s_N_u_per_s", "e_c_per_s_N_u_per_s",
+                          "w_h_per_s_N_u_per_s", "w_c_per_s_N_u_per_s",
+                          "w_total_per_s_N_u_per_s")
+outlier_rule_applies <- function(design, measure) {
+  if (identical(design, "exp1")) return(FALSE)
+  if (identical(design, "exp2")) return(measure %in% kExp2OutlierMeasures)
+  TRUE
+}
+
 analyse_all <- function(study, rule) {
   method <- analysis_method(study$design)
   lapply(stats::setNames(study$measures, study$measures), function(m) {
     cells <- cell_means(study$long[study$long$measure == m, ])
-    analyse_cells(cells, study$conditions, rule, method)
+    analyse_cells(cells, study$conditions, rule && outlier_rule_applies(study$design, m), method)
   })
 }
 

@@ -32,6 +32,9 @@ subject_means <- function(measure) {
   d <- read.csv(file.path(study, "trials.csv"))
   d <- d[d$phase == "evaluation", ]
   if (measure == "e_total_N_u") d$e_total_N_u <- d$e_h_N_u + d$e_c_N_u
+  if (measure == "e_total_per_s_N_u_per_s") {
+    d$e_total_per_s_N_u_per_s <- d$e_h_per_s_N_u_per_s + d$e_c_per_s_N_u_per_s
+  }
   m <- aggregate(d[[measure]], by = list(subject = d$subject, condition = d$condition), FUN = mean)
   names(m)[3] <- "value"
   m

@@ -80,9 +80,11 @@ anova_row <- function(fit) {
              hf_epsilon = eps, corrected = corrected, check.names = FALSE)
 }
 
-# emmeans's Bonferroni-corrected pairwise comparisons of the conditions
+# emmeans's Bonferroni-corrected pairwise comparisons of the conditions, on
+# afex's multivariate model (named, not left to afex's default): each pair's
+# paired t-test
 pairwise_rows <- function(fit) {
-  em <- suppressMessages(emmeans::emmeans(fit, ~condition))
+  em <- suppressMessages(emmeans::emmeans(fit, ~condition, model = "multivariate"))
   s <- as.data.frame(summary(pairs(em, adjust = "bonferroni")))
   data.frame(pair = gsub(" ", "", as.character(s$contrast)), estimate = s$estimate, se = s$SE,
              df = s$df, t = s$t.ratio, p = s$p.value)

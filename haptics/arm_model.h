@@ -50,8 +50,16 @@ struct ArmState {
 ArmState arm_at_rest(const Eigen::Vector2d& p_u) noexcept;
 
 // the minimum-jerk filter, integrated explicitly one tick at a time, is
-// stable for a time to go above about 6.2 ticks; arms are refused below this
+// stable for a time to go above about 6.2 ticks; an arm's times must not be
+// shorter than this many ticks
 constexpr double kMinTimeToGoTicks = 8.0;
+
+// whether the arm's minimum-jerk times can be followed at this tick (false
+// for a NaN time too)
+constexpr bool follows_at(const ArmParams& p, double dt_s) noexcept {
+  const double least_s = kMinTimeToGoTicks * dt_s;
+  return p.rise_time_s >= least_s && p.fall_time_s >= least_s;
+}
 
 // One step of the minimum-jerk filter toward `goal_N` (the feedback form of
 // Hoff and Arbib 1993 with a constant time to go T: jerk = 60/T^3 (goal - f)

@@ -167,7 +167,7 @@ PlayerModel make_player_model(const PlayerParams& params, double m_per_u, double
   m.haptic_delay_ticks = delay_ticks(params.haptic_delay_s, dt_s);
   m.command_alpha = 1.0 - std::exp(-2.0 * std::numbers::pi * params.bandwidth_Hz * dt_s);
   m.arm = arm_params(m.params);
-  if (!(m.arm.fall_time_s >= haptics::kMinTimeToGoTicks * dt_s)) {
+  if (!haptics::follows_at(m.arm, dt_s)) {
     throw std::invalid_argument("simulated player: bandwidth_Hz " +
                                 std::to_string(params.bandwidth_Hz) +
                                 " lets go faster than the arm's filter can follow at this tick");

@@ -21,6 +21,21 @@ std::vector<double> step_response(double time_to_go_s, int ticks) {
   return out;
 }
 
+// the bound follows_at keeps: at its shortest time to go the filter settles
+// on the step; at 5 ticks, below the stability limit of about 6.2, it blows up
+TEST(ArmModel, TheShortestTimeToGoAllowedStillSettlesAndAShorterOneDiverges) {
+  const std::vector<double> at_bound = step_response(kMinTimeToGoTicks * kDt_s, 1000);
+  EXPECT_NEAR(at_bound.back(), 1.0, 1e-6);
+  const std::vector<double> below = step_response(5.0 * kDt_s, 1000);
+  EXPECT_FALSE(std::abs(below.back()) < 1e3);
+  ArmParams p;
+  EXPECT_TRUE(follows_at(p, kDt_s));
+  p.fall_time_s = 7.9 * kDt_s;
+  EXPECT_FALSE(follows_at(p, kDt_s));
+  p.fall_time_s = std::nan("");
+  EXPECT_FALSE(follows_at(p, kDt_s));
+}
+
 TEST(ArmModel, AStepOfIntentIsFollowedWithABellShapedRate) {
   const double t = 0.3;
   const std::vector<double> f = step_response(t, 1000);

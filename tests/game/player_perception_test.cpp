@@ -8,6 +8,8 @@
 
 #include <cstdint>
 #include <cstring>
+#include <ostream>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -26,6 +28,12 @@ struct Case {
   const char* condition;
   player::Persona persona;
 };
+
+// how gtest prints a case (its bytes otherwise)
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << (c.game == GameVersion::kModified ? "modified " : "original ") << c.condition << ", "
+      << player::to_string(c.persona);
+}
 
 RunSetup setup_of(const Case& c, std::uint64_t seed) {
   RunChoices choices;
@@ -77,7 +85,12 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{GameVersion::kModified, "EC", player::Persona::kExpert},
                       Case{GameVersion::kModified, "RE", player::Persona::kDominant},
                       Case{GameVersion::kModified, "VHC", player::Persona::kSubmissive},
-                      Case{GameVersion::kOriginal, "RE", player::Persona::kExpert}));
+                      Case{GameVersion::kOriginal, "RE", player::Persona::kExpert}),
+    // a stable name (the default prints the case's bytes, a pointer among them)
+    [](const ::testing::TestParamInfo<Case>& param) {
+      const char* game = param.param.game == GameVersion::kModified ? "modified_" : "original_";
+      return std::string(game) + param.param.condition;
+    });
 
 // the icons' sizes reach the view only where they are drawn (VHC); under RE
 // the roles change just as much, unseen

@@ -19,6 +19,12 @@ struct Loading {
   double weight = 0.0;
 };
 
+// the traits a parameter's latent follows, and how much
+struct Loadings {
+  Loading first;
+  Loading second;
+};
+
 struct Mapping {
   double centre = 0.0;
   double sd = 0.0;
@@ -58,8 +64,9 @@ constexpr Mapping kAvoidGain{1.0, 0.2, {T::kCarefulness, 0.6}, {T::kSkill, 0.3},
 // the prior trust: low in a dominant player, high in a trusting one
 constexpr Mapping kHandover{0.62, 0.3, {T::kDominance, -0.8}, {T::kTrust, 0.4}, 0.0, 1.0};
 constexpr Mapping kTakeover{0.78, 0.2, {T::kDominance, 0.8}, {}, 0.0, 1.0};
-// the latent of discovering the mechanism unexplained; aware above kAwareAbove
-constexpr Mapping kAware{0.0, 1.0, {T::kSkill, 0.6}, {T::kTrust, 0.4}, -HUGE_VAL, HUGE_VAL};
+// the latent of discovering the mechanism unexplained (a latent only: no
+// centre, spread or bounds); aware above kAwareAbove
+constexpr Loadings kAware{{T::kSkill, 0.6}, {T::kTrust, 0.4}};
 // about a third of the population discovers the mechanism unexplained
 constexpr double kAwareAbove = 0.4;
 constexpr Mapping kHandoverRadius{7.8, 1.6, {T::kDominance, -0.6}, {T::kSkill, 0.4}, 4.0, 12.0};
@@ -79,15 +86,15 @@ constexpr Mapping kWrongTarget{0.06, 0.035, {T::kAttention, -0.6}, {T::kSkill, -
 constexpr Mapping kRecheck{1.8, 0.4, {T::kAttention, -0.6}, {T::kSkill, -0.4}, 0.6, 4.0};
 
 // w1 t1 + w2 t2 + w0 e: about unit variance
-double latent(const Mapping& m, const SubjectTraits& traits, Normals& spread) noexcept {
-  const double w1 = m.first.weight;
-  const double w2 = m.second.weight;
+double latent(const Loadings& l, const SubjectTraits& traits, Normals& spread) noexcept {
+  const double w1 = l.first.weight;
+  const double w2 = l.second.weight;
   const double w0 = std::sqrt(std::max(0.0, 1.0 - w1 * w1 - w2 * w2));
-  return w1 * traits.at(m.first.trait) + w2 * traits.at(m.second.trait) + w0 * spread.next();
+  return w1 * traits.at(l.first.trait) + w2 * traits.at(l.second.trait) + w0 * spread.next();
 }
 
 double mapped(const Mapping& m, const SubjectTraits& traits, Normals& spread) noexcept {
-  return std::clamp(m.centre + m.sd * latent(m, traits, spread), m.lo, m.hi);
+  return std::clamp(m.centre + m.sd * latent({m.first, m.second}, traits, spread), m.lo, m.hi);
 }
 
 void map_timing(PlayerParams& p, const SubjectTraits& t, Normals& n) noexcept {

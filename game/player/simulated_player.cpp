@@ -31,6 +31,14 @@ constexpr double kHalfWayShare = 0.585;
 // cruise force until the robot yields, not straight to its maximum, so that
 // the HIP is no farther from NIP than the takeover needs
 constexpr double kEscalation_N_per_s = 3.0;
+// choice, after Trommershauser, Maloney and Landy (2003): people plan a
+// movement near a penalty region with their own motor variability in mind,
+// and with signal-dependent noise (Harris and Wolpert 1998) a harder push is
+// a less certain one. So a player does not push past its cruise force to
+// take the lead while a pit's edge lies within this many ball diameters of
+// the ball, now or where it is going (a corridor's lane is a little more
+// than two ball diameters wide)
+constexpr double kHardPushClearance_diameters = 2.0;
 // choice: a ball slower than this while far from the aim is stuck (against
 // something the player has no planned route round: route() plans one round
 // the original game's cylinders when the view shows them); after kStuck_s
@@ -335,6 +343,7 @@ void SimulatedPlayer::observe(const GameView& view) noexcept {
     pit_count_ = std::clamp(view.pit_count, 0, kViewMaxPits);
     std::copy_n(view.pits.begin(), pit_count_, pits_.begin());
     std::transform(pits_.begin(), pits_.begin() + pit_count_, pit_bounds_.begin(), pit_bound);
+    hard_push_clearance_u_ = kHardPushClearance_diameters * 2.0 * view.ball_radius_u;
   }
   roles_explained_ = view.roles_explained;
   const Eigen::Vector2d target_u = believed_target(view);
@@ -607,6 +616,21 @@ Eigen::Vector2d SimulatedPlayer::avoidance_N(const Percept& s) noexcept {
   return push;
 }
 
+// a pit's edge within the hard push's clearance of the ball, now or ahead
+bool SimulatedPlayer::near_pit(const Percept& s) const noexcept {
+  const double clearance_u = hard_push_clearance_u_;
+  const Eigen::Vector2d ahead = s.ball_u + model_.params.lookahead_s * s.ball_velocity_u_per_s;
+  for (int i = 0; i < pit_count_; ++i) {
+    const PitBound& bound = pit_bounds_[static_cast<std::size_t>(i)];
+    if (beyond_pit(bound, s.ball_u, clearance_u) && beyond_pit(bound, ahead, clearance_u)) continue;
+    const ViewPit& pit = pits_[static_cast<std::size_t>(i)];
+    Eigen::Vector2d dir;
+    const double d = std::min(pit_distance_u(pit, s.ball_u, dir), pit_distance_u(pit, ahead, dir));
+    if (d < clearance_u) return true;
+  }
+  return false;
+}
+
 Eigen::Vector2d SimulatedPlayer::detour_N(const Percept& s) noexcept {
   // a routed player knows its way round the cylinders and needs no detour
   // (the planner's aim always leads on along the route, haptics/path_planner.h)
@@ -658,6 +682,7 @@ Eigen::Vector2d SimulatedPlayer::read_position_u(std::int64_t tick) noexcept {
   if (cut_short && s.leg == 2) s.aim_u = s.mouth_u;
   notice_cues(s);
   state_.mode = choose_mode(s);
+  if (state_.mode == PlayMode::kTakeOver && near_pit(s)) state_.mode = PlayMode::kSteer;
   state_.takeover_ticks = state_.mode == PlayMode::kTakeOver ? state_.takeover_ticks + 1 : 0;
   Eigen::Vector2d intent = intent_N(s, state_.mode) + avoidance_N(s) + detour_N(s);
   intent = yield_to_felt(saturate(intent, model_.params.max_force_N), s);

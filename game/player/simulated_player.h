@@ -235,6 +235,7 @@ class SimulatedPlayer final : public Stylus, public Onlooker {
   Eigen::Vector2d avoidance_N(const Percept& seen) noexcept;
   Eigen::Vector2d noisy_voluntary_N() noexcept;
   Eigen::Vector2d detour_N(const Percept& seen) noexcept;
+  bool near_pit(const Percept& seen) const noexcept;
   Eigen::Vector2d yield_to_felt(const Eigen::Vector2d& intent, const Percept& seen) const noexcept;
   void route(const GameView& view, const Eigen::Vector2d& target_u, Percept& now) noexcept;
   void follow_target(const GameView& view, const Eigen::Vector2d& target_u) noexcept;
@@ -251,6 +252,8 @@ class SimulatedPlayer final : public Stylus, public Onlooker {
   std::array<ViewPit, kViewMaxPits> pits_{};
   std::array<PitBound, kViewMaxPits> pit_bounds_{};
   int pit_count_ = 0;
+  // no push harder than the cruise force this near a pit (set with the pits)
+  double hard_push_clearance_u_ = 0.0;
   // the route round the original game's cylinders to the current target
   PathPlanner planner_;
   Eigen::Vector2d planned_target_u_{0.0, 0.0};

@@ -459,8 +459,10 @@ struct RobotIcon {
 
 // the mode after `ticks` in the open of a game whose mechanism was explained,
 // the ball going the player's way at `speed_u_per_s`, nothing felt
-PlayMode mode_after(SimulatedPlayer& player, double speed_u_per_s, int ticks, RobotIcon icon = {}) {
-  GameView v = level_view({-20.0, 20.0}, {24.0, -24.0});
+PlayMode mode_at(SimulatedPlayer& player, const Eigen::Vector2d& ball,
+                 const Eigen::Vector2d& target, double speed_u_per_s, int ticks,
+                 RobotIcon icon = {}) {
+  GameView v = level_view(ball, target);
   v.roles_explained = true;
   v.ball_velocity_u_per_s = Eigen::Vector2d(1.0, -1.0).normalized() * speed_u_per_s;
   v.icons_visible = icon.visible;
@@ -471,6 +473,10 @@ PlayMode mode_after(SimulatedPlayer& player, double speed_u_per_s, int ticks, Ro
     player.write_force_N({0.0, 0.0, 0.0});
   }
   return player.state().mode;
+}
+
+PlayMode mode_after(SimulatedPlayer& player, double speed_u_per_s, int ticks, RobotIcon icon = {}) {
+  return mode_at(player, {-20.0, 20.0}, {24.0, -24.0}, speed_u_per_s, ticks, icon);
 }
 
 TEST(SimulatedPlayer, InTheOpenABallSlowerThanItsOwnPaceMakesItPushToTakeControl) {
@@ -486,6 +492,26 @@ TEST(SimulatedPlayer, InTheOpenABallSlowerThanItsOwnPaceMakesItPushToTakeControl
   EXPECT_NEAR(used.state().pace.u_per_s, 4.0, 0.2);
   EXPECT_EQ(mode_after(used, 2.0, 2000), PlayMode::kTakeOver);
   EXPECT_EQ(mode_after(used, 3.5, 2000), PlayMode::kSteer);
+}
+
+// a player who wants the lead and is told the robot has it pushes harder in
+// the open, but not past its cruise force with a pit's edge within two ball
+// diameters: here the ball stands in the lane between the two pits of the
+// corridor of (24, -24), 3.5 u from either, on its way to (24, 24)
+TEST(SimulatedPlayer, ItDoesNotPushHardToTakeControlBetweenPits) {
+  PlayerParams p = draw_subject(Persona::kNovice, 2);
+  p.takeover_probability = 1.0;
+  p.fight_patience_s = 60.0;
+  const double cruise_N = p.cruise_fraction * p.max_force_N;
+  const RobotIcon robot_leads{true, 0.9, 0.0};
+  SimulatedPlayer open(p, kMPerU, kDt_s, {-20.0, 20.0});
+  EXPECT_EQ(mode_at(open, {-20.0, 20.0}, {24.0, 24.0}, 2.0, 2000, robot_leads),
+            PlayMode::kTakeOver);
+  EXPECT_GT(open.state().command_N().norm(), cruise_N + 0.3);
+  SimulatedPlayer lane(p, kMPerU, kDt_s, {18.0, -18.0});
+  EXPECT_EQ(mode_at(lane, {18.0, -18.0}, {24.0, 24.0}, 2.0, 2000, robot_leads), PlayMode::kSteer);
+  EXPECT_LE(lane.state().command_N().norm(), cruise_N * 1.02);
+  EXPECT_GT(lane.state().command_N().norm(), 0.5 * cruise_N);
 }
 
 // VHC's icons as the players were told (L490-515): the robot's icon the

@@ -40,4 +40,19 @@ double wanted_speed(const PaceParams& p, const PaceState& s) noexcept {
   return std::max(p.least_u_per_s, p.share * s.u_per_s);
 }
 
+FeltLeadParams felt_lead_params(double memory_s, double least_force_N, double least_stretch_u,
+                                double share, double dt_s) noexcept {
+  return {1.0 - std::exp(-dt_s / memory_s), least_force_N, least_stretch_u, share};
+}
+
+void feel_lead(const FeltLeadParams& p, FeltLeadState& s, double felt_N,
+               double stretch_u) noexcept {
+  if (!(felt_N >= p.least_force_N && stretch_u >= p.least_stretch_u)) return;
+  const double k = felt_N / stretch_u;
+  const bool first = s.stiffest_N_per_u <= 0.0;
+  s.stiffness_N_per_u = first ? k : s.stiffness_N_per_u + p.alpha * (k - s.stiffness_N_per_u);
+  s.stiffest_N_per_u = std::max(s.stiffest_N_per_u, s.stiffness_N_per_u);
+  s.leads = s.stiffness_N_per_u >= p.share * s.stiffest_N_per_u;
+}
+
 }  // namespace hb::haptics

@@ -48,4 +48,35 @@ void learn_pace(const PaceParams& params, PaceState& state, const Heading& headi
 // least_u_per_s
 double wanted_speed(const PaceParams& params, const PaceState& state) noexcept;
 
+// Whether the person feels that it leads. A partner that takes the lead
+// softens the person's coupling to the object (the role exchange trades the
+// two springs' stiffnesses), so a hand that pushes feels less force per unit
+// of its distance from the object; people tell two stiffnesses apart at
+// about 20 % (Jones and Hunter 1990). The person leads while the coupling it
+// feels is at least `share` of the stiffest it has felt.
+struct FeltLeadParams {
+  // the estimate's weight per tick: 1 - exp(-dt / memory)
+  double alpha = 0.0;
+  // a weaker push, or a hand nearer the object, tells nothing
+  double least_force_N = 0.3;
+  double least_stretch_u = 3.0;
+  double share = 0.5;
+};
+
+FeltLeadParams felt_lead_params(double memory_s, double least_force_N, double least_stretch_u,
+                                double share, double dt_s) noexcept;
+
+struct FeltLeadState {
+  // the force felt per unit of the hand's distance from the object, low-passed
+  double stiffness_N_per_u = 0.0;
+  double stiffest_N_per_u = 0.0;
+  // until a push has told otherwise, the person believes it leads
+  bool leads = true;
+};
+
+// one tick: felt_N the force in the hand, stretch_u the hand's distance
+// from the object as the person sees it
+void feel_lead(const FeltLeadParams& params, FeltLeadState& state, double felt_N,
+               double stretch_u) noexcept;
+
 }  // namespace hb::haptics

@@ -64,6 +64,15 @@ constexpr double kArrived_u = 2.0;
 // averaged over this much such play (it starts at kProgress_u_per_s)
 constexpr double kPaceShare = 0.8;
 constexpr double kPaceMemory_s = 10.0;
+// choice: the felt lead (haptics/own_pace.h) is judged over 0.3 s of
+// pushing, from pushes of at least 0.3 N with the hand at least a ball
+// diameter (3 u) from the ball; the player feels it leads while its coupling
+// to the ball is at least half as stiff as the stiffest it has felt (the
+// partner's lead in experiment II makes it about a fifth)
+constexpr double kFeltLeadMemory_s = 0.3;
+constexpr double kFeltLeadLeast_N = 0.3;
+constexpr double kFeltLeadLeast_u = 3.0;
+constexpr double kFeltLeadShare = 0.5;
 // choice: how far along its route the player looks for a point in sight
 // (about two ball diameters of the original game)
 constexpr double kRouteLookahead_u = 16.0;
@@ -194,6 +203,8 @@ PlayerModel make_player_model(const PlayerParams& params, double m_per_u, double
   m.detour_ticks = static_cast<int>(std::lround(kDetour_s / dt_s));
   m.vibration_alpha = 1.0 - std::exp(-dt_s / kVibrationEnvelope_s);
   m.pace = haptics::pace_params(kPaceShare, kProgress_u_per_s, kPaceMemory_s, dt_s);
+  m.felt_lead = haptics::felt_lead_params(kFeltLeadMemory_s, kFeltLeadLeast_N, kFeltLeadLeast_u,
+                                          kFeltLeadShare, dt_s);
   m.workspace_half_u = limits.workspace_half_mm * 1e-3 / m_per_u;
   return m;
 }
@@ -563,11 +574,13 @@ PlayMode SimulatedPlayer::choose_mode(const Percept& s) noexcept {
                                    ? haptics::wanted_speed(model_.pace, state_.pace)
                                    : kProgress_u_per_s;
   const bool my_way = going_my_way(s, least_u_per_s);
-  learn_pace(s, wants_lead);
-  // the cues (VHC) saying the robot leads: a lead not followed, a relaxed
-  // hand relieved
+  // its own pace is what the ball makes while it feels it leads
+  learn_pace(s, wants_lead && state_.felt_lead.leads);
+  // the cues (VHC) saying the robot leads, or a soft spring in the hand to
+  // one who knows what it means: a lead not followed, a relaxed hand relieved
+  const bool felt_partner_leads = strategic && !state_.felt_lead.leads;
   const bool robot_signalled =
-      cues_say_robot_leads(s, state_.vibrating, state_.robot_icon_shrinking);
+      cues_say_robot_leads(s, state_.vibrating, state_.robot_icon_shrinking) || felt_partner_leads;
   const bool satisfied = my_way && !robot_signalled;
   if (wants_lead) return haptics::lead(model_.habits, state_.habits, strategic, satisfied);
   return haptics::relax(model_.habits, state_.habits, my_way || robot_signalled, strategic,
@@ -670,6 +683,8 @@ Eigen::Vector2d SimulatedPlayer::noisy_voluntary_N() noexcept {
 Eigen::Vector2d SimulatedPlayer::read_position_u(std::int64_t tick) noexcept {
   (void)tick;
   Percept s = seen();
+  haptics::feel_lead(model_.felt_lead, state_.felt_lead, s.felt_N.norm(),
+                     (state_.arm.grip_u - s.ball_u).norm());
   if (state_.burnt && s.target_u != state_.burnt_target_u && s.zone != PlayZone::kPit) {
     state_.burnt = false;
   }

@@ -43,5 +43,35 @@ TEST(OwnPace, ThePaceFollowsTheSpeedLedAtOverItsMemory) {
   EXPECT_EQ(wanted_speed(p, PaceState{1.0}), 1.5);
 }
 
+// a stiff coupling first (0.25 N/u: 2 N at 8 u), then a partner that takes
+// the lead and softens it to a fifth (0.05 N/u: 2 N at 40 u)
+TEST(FeltLead, ASpringThatSoftensToAFifthOfTheStiffestSaysThePartnerLeads) {
+  const double dt = 0.001;
+  const FeltLeadParams p = felt_lead_params(0.3, 0.3, 3.0, 0.5, dt);
+  FeltLeadState s;
+  EXPECT_TRUE(s.leads);
+  for (int t = 0; t < 1000; ++t) feel_lead(p, s, 2.0, 8.0);
+  EXPECT_NEAR(s.stiffness_N_per_u, 0.25, 1e-12);
+  EXPECT_TRUE(s.leads);
+  // 0.1 s of the soft spring: not yet below half (0.25 -> about 0.19)
+  for (int t = 0; t < 100; ++t) feel_lead(p, s, 2.0, 40.0);
+  EXPECT_TRUE(s.leads);
+  EXPECT_NEAR(s.stiffness_N_per_u, 0.05 + 0.2 * std::exp(-0.1 / 0.3), 1e-3);
+  // after 0.5 s it has: half is crossed at 0.3 ln(0.2 / 0.075) = 0.29 s
+  for (int t = 0; t < 400; ++t) feel_lead(p, s, 2.0, 40.0);
+  EXPECT_FALSE(s.leads);
+  EXPECT_NEAR(s.stiffest_N_per_u, 0.25, 1e-12);
+  // a hand that barely pushes, or stands on the object, or a NaN tells nothing
+  const FeltLeadState before = s;
+  feel_lead(p, s, 0.2, 40.0);
+  feel_lead(p, s, 2.0, 2.0);
+  feel_lead(p, s, std::nan(""), 40.0);
+  EXPECT_EQ(s.stiffness_N_per_u, before.stiffness_N_per_u);
+  EXPECT_FALSE(s.leads);
+  // the stiff spring again: it leads again
+  for (int t = 0; t < 1000; ++t) feel_lead(p, s, 2.0, 8.0);
+  EXPECT_TRUE(s.leads);
+}
+
 }  // namespace
 }  // namespace hb::haptics

@@ -494,6 +494,45 @@ TEST(SimulatedPlayer, InTheOpenABallSlowerThanItsOwnPaceMakesItPushToTakeControl
   EXPECT_EQ(mode_after(used, 3.5, 2000), PlayMode::kSteer);
 }
 
+// the mode after `ticks` in the open as in mode_at, the device rendering a
+// spring of k_N_per_u from the hand to the ball
+PlayMode mode_on_spring(SimulatedPlayer& player, bool explained, double k_N_per_u,
+                        double speed_u_per_s, int ticks) {
+  GameView v = level_view({-20.0, 20.0}, {24.0, -24.0});
+  v.roles_explained = explained;
+  v.ball_velocity_u_per_s = Eigen::Vector2d(1.0, -1.0).normalized() * speed_u_per_s;
+  for (int t = 0; t < ticks; ++t) {
+    player.observe(v);
+    const Eigen::Vector2d f = k_N_per_u * (v.ball_u - player.read_position_u(t));
+    player.write_force_N({f.x(), 0.0, f.y()});
+  }
+  return player.state().mode;
+}
+
+// the ball goes its way at its pace, but the spring in the hand goes soft: to
+// a player who was told of the mechanism (experiment II) the partner has
+// taken the lead, and one who wants the lead pushes to take it back; one who
+// was not told steers on. While it feels the partner lead, the ball's speed
+// is not its own pace
+TEST(SimulatedPlayer, ASoftSpringToldOfTheMechanismSaysThePartnerLeads) {
+  PlayerParams p = draw_subject(Persona::kNovice, 2);
+  p.takeover_probability = 1.0;
+  p.fight_patience_s = 60.0;
+  p.aware_unexplained = false;
+  for (const bool explained : {true, false}) {
+    SimulatedPlayer player(p, kMPerU, kDt_s, {-20.0, 20.0});
+    EXPECT_EQ(mode_on_spring(player, explained, 0.25, 2.0, 2000), PlayMode::kSteer);
+    EXPECT_TRUE(player.state().felt_lead.leads);
+    const double pace = player.state().pace.u_per_s;
+    const PlayMode soft = mode_on_spring(player, explained, 0.05, 4.0, 2000);
+    EXPECT_FALSE(player.state().felt_lead.leads);
+    EXPECT_EQ(soft, explained ? PlayMode::kTakeOver : PlayMode::kSteer) << explained;
+    // about 0.3 s of the soft spring pass before it feels so: 2 s at 4 u/s
+    // would have added about 0.4 u/s
+    EXPECT_LT(player.state().pace.u_per_s - pace, 0.12);
+  }
+}
+
 // a player who wants the lead and is told the robot has it pushes harder in
 // the open, but not past its cruise force with a pit's edge within two ball
 // diameters: here the ball stands in the lane between the two pits of the

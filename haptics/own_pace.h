@@ -1,9 +1,11 @@
 #pragma once
 // A person's own pace toward what it aims at, for any task (the board game's
 // simulated player; later the table task's partner): the speed it has seen
-// the task's object make while it led, and whether the object keeps it now.
-// With the route planner (path_planner.h) this is the intention a partner
-// brings: its own way and its own speed. docs/simulated-player.md ("Pace").
+// the task's object make while it led, and whether the object keeps it now;
+// and whether it feels it leads, from the stiffness of its coupling to the
+// object. With the route planner (path_planner.h) this is the intention a
+// partner brings: its own way and its own speed. docs/simulated-player.md
+// ("Each tick", Leading).
 
 #include <Eigen/Core>
 

@@ -4,8 +4,16 @@
 #include <cmath>
 #include <cstring>
 #include <numbers>
+#include <ostream>
 
 #include <gtest/gtest.h>
+
+namespace hb::haptics {
+// a failed comparison of modes prints the mode's name, not its byte
+void PrintTo(Stance s, std::ostream* os) {
+  *os << (s == Stance::kSteer ? "steer" : s == Stance::kRelax ? "relax" : "take over");
+}
+}  // namespace hb::haptics
 
 namespace hb::game::player {
 namespace {

@@ -3,10 +3,11 @@
 // traits (skill, dominance, trust in the partner, attention, carefulness,
 // vigour), each a standardised Student t with few degrees of freedom (unit
 // variance before a hold at +-4 SD, 0.96 after it; heavier tails than a
-// normal, so an occasional subject is far out), and every parameter of its player is a function of
-// one or two traits plus its own small spread, held within bounds. A persona is a named region of
-// the trait space (the expert: skill above +1 SD), drawn by conditioning; `population` is the
-// whole. The distributions and why: docs/simulated-player.md.
+// normal, so an occasional subject is far out), and every parameter of its
+// player is a function of one or two traits plus its own small spread, held
+// within bounds. A persona is a named region of the trait space (the expert:
+// skill above +1 SD), drawn by conditioning; `population` is the whole. The
+// distributions and why: docs/simulated-player.md.
 
 #include <array>
 #include <cmath>

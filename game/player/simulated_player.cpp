@@ -601,29 +601,36 @@ Eigen::Vector2d SimulatedPlayer::intent_N(const Percept& s, PlayMode mode) const
   return saturate(pd, cruise_N);
 }
 
+// pit i within margin_u of the ball now or where it is going: the nearer
+// distance, and the way out of the pit from there. A pit beyond the margin
+// both now and ahead is skipped without measuring its edges.
+bool SimulatedPlayer::pit_within(int i, const Percept& s, double margin_u, double& out_d,
+                                 Eigen::Vector2d& out_dir) const noexcept {
+  const Eigen::Vector2d ahead = s.ball_u + model_.params.lookahead_s * s.ball_velocity_u_per_s;
+  const PitBound& bound = pit_bounds_[static_cast<std::size_t>(i)];
+  if (beyond_pit(bound, s.ball_u, margin_u) && beyond_pit(bound, ahead, margin_u)) return false;
+  const ViewPit& pit = pits_[static_cast<std::size_t>(i)];
+  Eigen::Vector2d dir_now;
+  Eigen::Vector2d dir_ahead;
+  const double d_now = pit_distance_u(pit, s.ball_u, dir_now);
+  const double d_ahead = pit_distance_u(pit, ahead, dir_ahead);
+  out_d = std::min(d_now, d_ahead);
+  out_dir = d_now < d_ahead ? dir_now : dir_ahead;
+  return out_d < margin_u;
+}
+
 Eigen::Vector2d SimulatedPlayer::avoidance_N(const Percept& s) noexcept {
   const PlayerParams& p = model_.params;
-  const Eigen::Vector2d ahead = s.ball_u + p.lookahead_s * s.ball_velocity_u_per_s;
   // a player who just fell is careful until the target changes
   const double margin_u = state_.burnt ? std::max(p.pit_margin_u, kBurntMargin_u) : p.pit_margin_u;
   const double gain =
       state_.burnt ? std::max(p.avoid_gain_N_per_u, kBurntGain_N_per_u) : p.avoid_gain_N_per_u;
   Eigen::Vector2d push{0.0, 0.0};
   for (int i = 0; i < pit_count_; ++i) {
-    if (i == s.in_pit) continue;
-    // a pit beyond the margin both now and ahead cannot push: skipped
-    // without measuring its edges (the push is the same)
-    const PitBound& bound = pit_bounds_[static_cast<std::size_t>(i)];
-    if (beyond_pit(bound, s.ball_u, margin_u) && beyond_pit(bound, ahead, margin_u)) continue;
-    const ViewPit& pit = pits_[static_cast<std::size_t>(i)];
-    Eigen::Vector2d dir_now;
-    Eigen::Vector2d dir_ahead;
-    const double d_now = pit_distance_u(pit, s.ball_u, dir_now);
-    const double d_ahead = pit_distance_u(pit, ahead, dir_ahead);
+    double d = 0.0;
+    Eigen::Vector2d out;
     // the nearer of now and where the ball is going decides the push
-    const double d = std::min(d_now, d_ahead);
-    if (d >= margin_u) continue;
-    push += gain * (margin_u - d) * (d_now < d_ahead ? dir_now : dir_ahead);
+    if (i != s.in_pit && pit_within(i, s, margin_u, d, out)) push += gain * (margin_u - d) * out;
   }
   state_.avoiding = push.squaredNorm() > 0.0;
   return push;
@@ -631,15 +638,10 @@ Eigen::Vector2d SimulatedPlayer::avoidance_N(const Percept& s) noexcept {
 
 // a pit's edge within the hard push's clearance of the ball, now or ahead
 bool SimulatedPlayer::near_pit(const Percept& s) const noexcept {
-  const double clearance_u = hard_push_clearance_u_;
-  const Eigen::Vector2d ahead = s.ball_u + model_.params.lookahead_s * s.ball_velocity_u_per_s;
   for (int i = 0; i < pit_count_; ++i) {
-    const PitBound& bound = pit_bounds_[static_cast<std::size_t>(i)];
-    if (beyond_pit(bound, s.ball_u, clearance_u) && beyond_pit(bound, ahead, clearance_u)) continue;
-    const ViewPit& pit = pits_[static_cast<std::size_t>(i)];
-    Eigen::Vector2d dir;
-    const double d = std::min(pit_distance_u(pit, s.ball_u, dir), pit_distance_u(pit, ahead, dir));
-    if (d < clearance_u) return true;
+    double d = 0.0;
+    Eigen::Vector2d out;
+    if (pit_within(i, s, hard_push_clearance_u_, d, out)) return true;
   }
   return false;
 }

@@ -601,22 +601,30 @@ Eigen::Vector2d SimulatedPlayer::intent_N(const Percept& s, PlayMode mode) const
   return saturate(pd, cruise_N);
 }
 
-// pit i within margin_u of the ball now or where it is going: the nearer
-// distance, and the way out of the pit from there. A pit beyond the margin
-// both now and ahead is skipped without measuring its edges.
-bool SimulatedPlayer::pit_within(int i, const Percept& s, double margin_u, double& out_d,
-                                 Eigen::Vector2d& out_dir) const noexcept {
-  const Eigen::Vector2d ahead = s.ball_u + model_.params.lookahead_s * s.ball_velocity_u_per_s;
-  const PitBound& bound = pit_bounds_[static_cast<std::size_t>(i)];
-  if (beyond_pit(bound, s.ball_u, margin_u) && beyond_pit(bound, ahead, margin_u)) return false;
-  const ViewPit& pit = pits_[static_cast<std::size_t>(i)];
+namespace {
+
+// a pit within margin_u of the ball now or where it is going (`ahead`): the
+// nearer distance, and the way out of the pit from there. A pit beyond the
+// margin both now and ahead is skipped without measuring its edges.
+bool pit_within(const ViewPit& pit, const PitBound& bound, const Eigen::Vector2d& now,
+                const Eigen::Vector2d& ahead, double margin_u, double& out_d,
+                Eigen::Vector2d& out_dir) noexcept {
+  if (beyond_pit(bound, now, margin_u) && beyond_pit(bound, ahead, margin_u)) return false;
   Eigen::Vector2d dir_now;
   Eigen::Vector2d dir_ahead;
-  const double d_now = pit_distance_u(pit, s.ball_u, dir_now);
+  const double d_now = pit_distance_u(pit, now, dir_now);
   const double d_ahead = pit_distance_u(pit, ahead, dir_ahead);
   out_d = std::min(d_now, d_ahead);
+  if (out_d >= margin_u) return false;
   out_dir = d_now < d_ahead ? dir_now : dir_ahead;
-  return out_d < margin_u;
+  return true;
+}
+
+}  // namespace
+
+// where the ball will be after the player's lookahead
+Eigen::Vector2d SimulatedPlayer::ahead_u(const Percept& s) const noexcept {
+  return s.ball_u + model_.params.lookahead_s * s.ball_velocity_u_per_s;
 }
 
 Eigen::Vector2d SimulatedPlayer::avoidance_N(const Percept& s) noexcept {
@@ -625,12 +633,17 @@ Eigen::Vector2d SimulatedPlayer::avoidance_N(const Percept& s) noexcept {
   const double margin_u = state_.burnt ? std::max(p.pit_margin_u, kBurntMargin_u) : p.pit_margin_u;
   const double gain =
       state_.burnt ? std::max(p.avoid_gain_N_per_u, kBurntGain_N_per_u) : p.avoid_gain_N_per_u;
+  const Eigen::Vector2d ahead = ahead_u(s);
   Eigen::Vector2d push{0.0, 0.0};
   for (int i = 0; i < pit_count_; ++i) {
+    if (i == s.in_pit) continue;
+    const auto k = static_cast<std::size_t>(i);
     double d = 0.0;
     Eigen::Vector2d out;
     // the nearer of now and where the ball is going decides the push
-    if (i != s.in_pit && pit_within(i, s, margin_u, d, out)) push += gain * (margin_u - d) * out;
+    if (pit_within(pits_[k], pit_bounds_[k], s.ball_u, ahead, margin_u, d, out)) {
+      push += gain * (margin_u - d) * out;
+    }
   }
   state_.avoiding = push.squaredNorm() > 0.0;
   return push;
@@ -638,10 +651,12 @@ Eigen::Vector2d SimulatedPlayer::avoidance_N(const Percept& s) noexcept {
 
 // a pit's edge within the hard push's clearance of the ball, now or ahead
 bool SimulatedPlayer::near_pit(const Percept& s) const noexcept {
-  for (int i = 0; i < pit_count_; ++i) {
+  const Eigen::Vector2d ahead = ahead_u(s);
+  const double clearance_u = hard_push_clearance_u_;
+  for (std::size_t k = 0; k < static_cast<std::size_t>(pit_count_); ++k) {
     double d = 0.0;
     Eigen::Vector2d out;
-    if (pit_within(i, s, hard_push_clearance_u_, d, out)) return true;
+    if (pit_within(pits_[k], pit_bounds_[k], s.ball_u, ahead, clearance_u, d, out)) return true;
   }
   return false;
 }

@@ -238,8 +238,7 @@ class SimulatedPlayer final : public Stylus, public Onlooker {
   Eigen::Vector2d avoidance_N(const Percept& seen) noexcept;
   Eigen::Vector2d noisy_voluntary_N() noexcept;
   Eigen::Vector2d detour_N(const Percept& seen) noexcept;
-  bool pit_within(int i, const Percept& seen, double margin_u, double& out_d,
-                  Eigen::Vector2d& out_dir) const noexcept;
+  Eigen::Vector2d ahead_u(const Percept& seen) const noexcept;
   bool near_pit(const Percept& seen) const noexcept;
   Eigen::Vector2d yield_to_felt(const Eigen::Vector2d& intent, const Percept& seen) const noexcept;
   void route(const GameView& view, const Eigen::Vector2d& target_u, Percept& now) noexcept;

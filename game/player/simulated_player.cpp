@@ -560,14 +560,16 @@ void SimulatedPlayer::learn_pace(const Percept& s, bool leading) noexcept {
 
 PlayMode SimulatedPlayer::choose_mode(const Percept& s) noexcept {
   const PlayerParams& p = model_.params;
+  state_.wants_lead = false;
   if (s.zone == PlayZone::kPit || s.zone == PlayZone::kNone) return PlayMode::kSteer;
+  const bool strategic = roles_explained_ || p.aware_unexplained;
+  const bool wants_lead =
+      !strategic || (s.zone == PlayZone::kOpen ? state_.yield_here : !state_.yield_here);
+  state_.wants_lead = wants_lead;
   // giving way after a fight that brought nothing: the partner may know
   // better; for relax_patience_s, and on while the partner moves the ball
   const bool moving = s.ball_velocity_u_per_s.norm() > kProgress_u_per_s;
   if (haptics::giving_way(model_.habits, state_.habits, moving)) return PlayMode::kRelax;
-  const bool strategic = roles_explained_ || p.aware_unexplained;
-  const bool wants_lead =
-      !strategic || (s.zone == PlayZone::kOpen ? state_.yield_here : !state_.yield_here);
   // in the open the ball must also keep the pace the player makes itself
   // (it takes control "to move faster", L659); near a corridor any progress
   const double least_u_per_s = s.zone == PlayZone::kOpen
@@ -714,7 +716,8 @@ Eigen::Vector2d SimulatedPlayer::read_position_u(std::int64_t tick) noexcept {
   if (cut_short && s.leg == 2) s.aim_u = s.mouth_u;
   notice_cues(s);
   state_.mode = choose_mode(s);
-  if (state_.mode == PlayMode::kTakeOver && near_pit(s)) state_.mode = PlayMode::kSteer;
+  state_.held_back = state_.mode == PlayMode::kTakeOver && near_pit(s);
+  if (state_.held_back) state_.mode = PlayMode::kSteer;
   state_.takeover_ticks = state_.mode == PlayMode::kTakeOver ? state_.takeover_ticks + 1 : 0;
   Eigen::Vector2d intent = intent_N(s, state_.mode) + avoidance_N(s) + detour_N(s);
   intent = yield_to_felt(saturate(intent, model_.params.max_force_N), s);

@@ -145,6 +145,10 @@ struct PlayerState {
   Eigen::Vector2d device_N{0.0, 0.0};
   PlayZone zone = PlayZone::kNone;
   PlayMode mode = PlayMode::kSteer;
+  // this tick: whether it wanted the lead, and whether a push to take it
+  // was held back near a pit (read by the trace, docs/simulated-player.md)
+  bool wants_lead = false;
+  bool held_back = false;
   // the decisions drawn when the zone was entered
   bool yield_here = false;
   bool shortcut_here = false;

@@ -27,6 +27,7 @@ add_library(hb_app
   operator_console.cpp
   option_values.cpp
   output_paths.cpp
+  player_trace.cpp
   questionnaire_command.cpp
   realtime_runner.cpp
   recorded_run.cpp

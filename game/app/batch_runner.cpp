@@ -73,6 +73,7 @@ const char* to_string(RunEnd end) noexcept {
 void TickConsumer::consume(std::int64_t tick, const TickOutput& out) {
   const std::size_t trials_before = stats_.trials.size();
   if (outputs_.log != nullptr) outputs_.log->write(out.sample);
+  if (outputs_.trace != nullptr) outputs_.trace->write(out.sample.t_s);
   if (outputs_.force_statistics != nullptr)
     haptics::calibration_add(*outputs_.force_statistics, out.sample.f_hip_N);
   tally_tick(out.sample, tally_);

@@ -12,6 +12,7 @@
 #include "game/app/device_io.h"
 #include "game/app/event_log.h"
 #include "game/app/log_writer.h"
+#include "game/app/player_trace.h"
 #include "game/measures.h"
 #include "game/servo.h"
 
@@ -66,6 +67,9 @@ struct RunOutputs {
   LogWriter* log = nullptr;
   EventLog* events = nullptr;
   VideoOutput* video = nullptr;
+  // the simulated player's decisions, a row a tick (batch runs only: the
+  // player's state is read on the thread that steps it)
+  PlayerTrace* trace = nullptr;
   // the force statistics of every tick's F_HIP (an experiment's practice
   // game, whose statistics seed later thresholds; docs/experiments.md)
   haptics::ForceCalibration* force_statistics = nullptr;

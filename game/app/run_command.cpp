@@ -19,6 +19,7 @@
 #include "game/app/log_writer.h"
 #include "game/app/option_values.h"
 #include "game/app/output_paths.h"
+#include "game/app/player_trace.h"
 #include "game/app/realtime_runner.h"
 #include "game/app/recorded_run.h"
 #include "game/app/render_command.h"
@@ -58,6 +59,11 @@ void check_options_apply(const RunOptions& o, const RunSetup& setup) {
   refuse_unless(setup.level.version == GameVersion::kModified, o, "--practice",
                 "the original game has no practice game (modified game only)");
   refuse_unless(is_udp(o), o, "--bind", "applies only to --stylus udp:PORT");
+  refuse_unless(o.choices.stylus == "simulated", o, "--player-trace",
+                "applies only to --stylus simulated");
+  refuse_unless(!o.realtime, o, "--player-trace",
+                "is written in simulated time only (the player runs on the servo thread in real "
+                "time)");
   const bool picture = wants_picture(o.video);
   refuse_unless(picture, o, "--fps", "applies only with --video or --frames");
   refuse_unless(picture, o, "--size", "applies only with --video or --frames");
@@ -90,6 +96,7 @@ struct Outputs {
   std::optional<EventLog> events;
   std::optional<AtomicFile> summary;
   std::optional<VideoOutput> video;
+  std::optional<PlayerTrace> trace;
 };
 
 std::string lower(std::string s) {
@@ -106,6 +113,14 @@ void check_video_extension(const std::string& path) {
                    "the encoder writes .mp4, .m4v, .mov or .mkv, not " + quote(ext));
 }
 
+void check_trace_extension(const std::string& path) {
+  if (path.empty()) return;
+  const std::string ext = lower(std::filesystem::path(path).extension().string());
+  if (ext != ".csv") {
+    throw InputError(path, 0, "--player-trace", "the trace is a .csv file, not " + quote(ext));
+  }
+}
+
 void report(const RunOptions& o, const RunStats& stats, double dt_s, double wall_s) {
   std::printf(
       "ran %.3f s of simulated time (%lld ticks) in %.3f s; %zu trials; max force felt "
@@ -119,6 +134,7 @@ void report(const RunOptions& o, const RunStats& stats, double dt_s, double wall
   for (const auto& [path, name] : {std::pair{o.log, "log"},
                                    {o.events, "events"},
                                    {o.summary, "summary"},
+                                   {o.player_trace, "player trace"},
                                    {o.video.video_path, "video"},
                                    {o.video.frames_dir, "frames"}}) {
     if (!path.empty()) std::printf("%s: %s\n", name, path.c_str());
@@ -140,6 +156,7 @@ void check_paths(const RunOptions& o, const RunSetup& setup) {
   for (const auto& [option, path] : {std::pair{"--log", o.log},
                                      {"--events", o.events},
                                      {"--summary", o.summary},
+                                     {"--player-trace", o.player_trace},
                                      {"--video", o.video.video_path}}) {
     if (!path.empty()) outputs.push_back({option, path, PathKind::kFile});
   }
@@ -149,22 +166,26 @@ void check_paths(const RunOptions& o, const RunSetup& setup) {
   check_output_paths(inputs, outputs);
   // after the clashes: "is the same file as" says more than a wrong extension
   if (!o.log.empty()) checked_log_format(o.log, "--log");
+  check_trace_extension(o.player_trace);
 }
 
 // outputs are opened last: bad input before them leaves nothing behind
-void open_outputs(const RunOptions& o, const RunSetup& setup, Outputs& out) {
+void open_outputs(const RunOptions& o, const RunSetup& setup, const Device& device, Outputs& out) {
   if (wants_picture(o.video)) {
     out.video.emplace(o.video, scene_context(setup, o.video.overlay),
                       setup.params.model.negotiation.dt_s);
   }
-  for (const auto& [option, path] :
-       {std::pair{"--log", o.log}, {"--events", o.events}, {"--summary", o.summary}}) {
+  for (const auto& [option, path] : {std::pair{"--log", o.log},
+                                     {"--events", o.events},
+                                     {"--summary", o.summary},
+                                     {"--player-trace", o.player_trace}}) {
     if (!path.empty()) create_parent_folders({option, path, PathKind::kFile});
   }
   const nlohmann::json record = run_record(o.choices, setup);
   if (!o.log.empty()) out.log = open_log(o.log, record);
   if (!o.events.empty()) out.events.emplace(o.events);
   if (!o.summary.empty()) out.summary.emplace(o.summary);
+  if (!o.player_trace.empty()) out.trace.emplace(o.player_trace, *device.owned.player);
   if (out.events) out.events->write(record);
 }
 
@@ -180,6 +201,7 @@ void close_outputs(const RunOptions& o, const RunSetup& setup, const RunStats& s
     out.log->mark_end(to_string(stats.end), stats.last.t_s);
   if (out.log) out.log->commit();
   if (out.events) out.events->commit();
+  if (out.trace) out.trace->commit();
   if (!out.summary) return;
   nlohmann::json summary = summary_json(o.choices, setup, stats);
   if (o.realtime) summary["realtime"] = realtime_json(rt, device);
@@ -283,6 +305,10 @@ void add_run_options(CLI::App& run, RunOptions& o) {
       ->type_name("PATH");
   run.add_option("--summary", o.summary, "write the run's summary to this JSON file (default none)")
       ->type_name("PATH");
+  run.add_option("--player-trace", o.player_trace,
+                 "--stylus simulated: write the player's zone, stance and what they rest on, a "
+                 "row a tick, to this .csv file (docs/simulated-player.md; default none)")
+      ->type_name("PATH");
   add_video_options(run, o.video, o.size, o.fps);
   run.add_flag("--realtime", o.realtime,
                "run the servo at 1 kHz of wall-clock time (docs/realtime.md; default off)");
@@ -337,11 +363,12 @@ int do_run(RunOptions& o) {
   Device device = make_device(o.choices, o.bind, setup.params);
   apply_device_safety(setup.params, device, o.realtime);
   Outputs out;
-  open_outputs(o, setup, out);
+  open_outputs(o, setup, device, out);
   ServoState state(setup.params);
   const auto start = std::chrono::steady_clock::now();
-  const RunOutputs outputs{out.log.get(), out.events ? &*out.events : nullptr,
-                           out.video ? &*out.video : nullptr};
+  RunOutputs outputs{out.log.get(), out.events ? &*out.events : nullptr,
+                     out.video ? &*out.video : nullptr};
+  outputs.trace = out.trace ? &*out.trace : nullptr;
   const RunStats stats = play_on_device(setup, state, device, o.realtime, limits, outputs, rt);
   close_outputs(o, setup, stats, rt, device, out);
   const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - start;

@@ -25,6 +25,7 @@ struct RunOptions {
   std::string log;
   std::string events;
   std::string summary;
+  std::string player_trace;
   std::string thresholds;
   VideoChoices video;
   std::string size = "1280x720";

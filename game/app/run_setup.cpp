@@ -98,6 +98,7 @@ OwnedStylus make_stylus(const RunChoices& c, const ServoParams& params) {
   if (c.stylus == "simulated") {
     auto player = make_player(c, m);
     s.onlooker = player.get();
+    s.player = player.get();
     s.stylus = std::move(player);
     return s;
   }

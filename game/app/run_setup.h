@@ -15,6 +15,10 @@
 #include "game/condition.h"
 #include "game/level.h"
 #include "game/player/personas.h"
+
+namespace hb::game::player {
+class SimulatedPlayer;
+}  // namespace hb::game::player
 #include "game/servo.h"
 
 namespace hb::game::app {
@@ -51,9 +55,11 @@ using ConfigOverrides = std::function<void(ModelParams&)>;
 RunSetup make_run_setup(const RunChoices& choices, const ConfigOverrides& more = {});
 
 // a stylus the run owns, with the eyes of the simulated player (else none)
+// and, for its trace, the player itself
 struct OwnedStylus {
   std::unique_ptr<haptics::Stylus> stylus;
   player::Onlooker* onlooker = nullptr;
+  const player::SimulatedPlayer* player = nullptr;
   DeviceIo io() const noexcept { return {stylus.get(), onlooker}; }
 };
 

@@ -1,5 +1,5 @@
 hb_add_test(cli_test SOURCES cli_test.cpp determinism_test.cpp render_cli_test.cpp
-  failed_runs_test.cpp replay_test.cpp cli_harness.cpp
+  failed_runs_test.cpp replay_test.cpp player_trace_test.cpp cli_harness.cpp
   LIBS hb_app)
 add_dependencies(cli_test hapticboard)
 # the log's formats, run, replayed, rendered and measured

@@ -79,4 +79,11 @@ std::size_t entries_in(const std::filesystem::path& dir) {
   return n;
 }
 
+std::vector<std::string> csv_cells(const std::string& line) {
+  std::vector<std::string> out;
+  std::istringstream in(line);
+  for (std::string cell; std::getline(in, cell, ',');) out.push_back(cell);
+  return out;
+}
+
 }  // namespace hb::test

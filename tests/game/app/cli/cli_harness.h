@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace hb::test {
 
@@ -32,6 +33,9 @@ std::string read_file(const std::filesystem::path& path);
 
 // FNV-1a, 64 bit, as 16 hex digits
 std::string fnv1a64_hex(const std::string& bytes);
+
+// the cells of one CSV line (no quoting)
+std::vector<std::string> csv_cells(const std::string& line);
 
 // the number of entries in a directory
 std::size_t entries_in(const std::filesystem::path& dir);

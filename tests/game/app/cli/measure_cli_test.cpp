@@ -36,13 +36,6 @@ std::vector<nlohmann::json> json_lines(const std::string& text) {
   return out;
 }
 
-std::vector<std::string> csv_cells(const std::string& line) {
-  std::vector<std::string> out;
-  std::istringstream in(line);
-  for (std::string cell; std::getline(in, cell, ',');) out.push_back(cell);
-  return out;
-}
-
 // every condition of both games: the measure command's objects are the
 // summary's trial objects, key for key and digit for digit
 class MeasureAgrees : public ::testing::TestWithParam<std::pair<const char*, const char*>> {};

@@ -139,6 +139,12 @@ void conflicts(std::vector<BadCase>& out) {
       {"render_no_log", "render --video @v.mp4", "log"},
       {"scenario_no_files", "scenario", "files"},
       {"duration_twice", kRun + "--duration 1 --duration 2", "--duration"},
+      {"trace_with_script", kRun + "--duration 1 --player-trace @t.csv", "--player-trace"},
+      {"trace_txt", "run --stylus simulated --duration 1 --player-trace @t.txt", "--player-trace"},
+      {"trace_realtime", "run --stylus simulated --realtime --duration 1 --player-trace @t.csv",
+       "simulated time only"},
+      {"trace_is_the_log", "run --stylus simulated --duration 1 --log @t.csv --player-trace @t.csv",
+       "--player-trace"},
   };
   for (const auto& [name, args, piece] : rows) out.push_back({name, {}, args, {piece}});
 }

@@ -1,0 +1,102 @@
+// run --player-trace: the simulated player's zone and stance a row a tick,
+// on the log's ticks, changing nothing of the run (docs/simulated-player.md,
+// "The trace"). Its refusals are rows of the bad-input table.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli_harness.h"
+
+namespace hb::test {
+namespace {
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+// 40 s of the modified game under RE: the corridors, the open and the robot's lead
+std::string run_args(const std::filesystem::path& dir, const std::string& log,
+                     const std::string& trace) {
+  std::string args =
+      "run --stylus simulated --persona population --condition RE --seed 2 --duration 40 --log " +
+      quoted(dir / log);
+  if (!trace.empty()) args += " --player-trace " + quoted(dir / trace);
+  return args;
+}
+
+class PlayerTrace : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fresh_dir("player_trace");
+    const Result with = run_hapticboard(run_args(dir_, "a.csv", "t.csv"));
+    ASSERT_EQ(with.status, 0) << with.err;
+    EXPECT_NE(with.out.find("player trace: "), std::string::npos) << with.out;
+    trace_ = lines_of(read_file(dir_ / "t.csv"));
+    log_ = lines_of(read_file(dir_ / "a.csv"));
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  std::filesystem::path dir_;
+  std::vector<std::string> trace_;
+  std::vector<std::string> log_;
+};
+
+TEST_F(PlayerTrace, HasARowForEveryTickOfTheLogAtTheSameTime) {
+  ASSERT_EQ(trace_.size(), log_.size());
+  EXPECT_EQ(trace_.front(),
+            "t,zone,stance,wants_lead,held_back,feels_lead,felt_stiffness_N_per_u,pace_u_per_s,"
+            "trust,glancing");
+  for (std::size_t i = 1; i < trace_.size(); ++i) {
+    ASSERT_EQ(csv_cells(trace_[i]).at(0), csv_cells(log_[i]).at(0)) << "row " << i;
+  }
+}
+
+TEST_F(PlayerTrace, ChangesNothingOfTheRunAndIsTheSameForTheSameSeed) {
+  const Result without = run_hapticboard(run_args(dir_, "b.csv", ""));
+  ASSERT_EQ(without.status, 0) << without.err;
+  EXPECT_EQ(read_file(dir_ / "a.csv"), read_file(dir_ / "b.csv"));
+  const Result again = run_hapticboard(run_args(dir_, "c.csv", "u.csv"));
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_EQ(read_file(dir_ / "t.csv"), read_file(dir_ / "u.csv"));
+}
+
+// the columns follow the player's rules: a push held back near a pit is a
+// push it wanted and steers instead of; in a pit it wants nothing but out
+TEST_F(PlayerTrace, ItsColumnsFollowThePlayersRules) {
+  const std::set<std::string> zones{"none", "open", "handover", "pit"};
+  const std::set<std::string> stances{"steer", "relax", "take_over"};
+  std::set<std::string> zones_seen, stances_seen;
+  for (std::size_t i = 1; i < trace_.size(); ++i) {
+    const std::vector<std::string> f = csv_cells(trace_[i]);
+    ASSERT_EQ(f.size(), 10U) << trace_[i];
+    ASSERT_TRUE(zones.count(f[1]) == 1 && stances.count(f[2]) == 1) << trace_[i];
+    zones_seen.insert(f[1]);
+    stances_seen.insert(f[2]);
+    if (f[4] == "1") {
+      ASSERT_EQ(f[3], "1") << trace_[i];
+      ASSERT_EQ(f[2], "steer") << trace_[i];
+    }
+    if (f[1] == "pit") {
+      ASSERT_EQ(f[3], "0") << trace_[i];
+    }
+    ASSERT_GE(std::stod(f[6]), 0.0) << trace_[i];
+    const double trust = std::stod(f[8]);
+    ASSERT_TRUE(trust >= 0.0 && trust <= 1.0) << trace_[i];
+  }
+  // 40 s of the game go through the open and a corridor's hand-over zone,
+  // and the player both relaxes and steers
+  EXPECT_EQ(zones_seen.count("open"), 1U);
+  EXPECT_EQ(zones_seen.count("handover"), 1U);
+  EXPECT_EQ(stances_seen.count("relax"), 1U);
+  EXPECT_EQ(stances_seen.count("steer"), 1U);
+}
+
+}  // namespace
+}  // namespace hb::test

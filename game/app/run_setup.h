@@ -15,11 +15,11 @@
 #include "game/condition.h"
 #include "game/level.h"
 #include "game/player/personas.h"
+#include "game/servo.h"
 
 namespace hb::game::player {
 class SimulatedPlayer;
 }  // namespace hb::game::player
-#include "game/servo.h"
 
 namespace hb::game::app {
 

@@ -73,6 +73,7 @@ TEST_F(PlayerTrace, ItsColumnsFollowThePlayersRules) {
   const std::set<std::string> zones{"none", "open", "handover", "pit"};
   const std::set<std::string> stances{"steer", "relax", "take_over"};
   std::set<std::string> zones_seen, stances_seen;
+  int held_back_rows = 0;
   for (std::size_t i = 1; i < trace_.size(); ++i) {
     const std::vector<std::string> f = csv_cells(trace_[i]);
     ASSERT_EQ(f.size(), 10U) << trace_[i];
@@ -80,6 +81,7 @@ TEST_F(PlayerTrace, ItsColumnsFollowThePlayersRules) {
     zones_seen.insert(f[1]);
     stances_seen.insert(f[2]);
     if (f[4] == "1") {
+      ++held_back_rows;
       ASSERT_EQ(f[3], "1") << trace_[i];
       ASSERT_EQ(f[2], "steer") << trace_[i];
     }
@@ -96,6 +98,10 @@ TEST_F(PlayerTrace, ItsColumnsFollowThePlayersRules) {
   EXPECT_EQ(zones_seen.count("handover"), 1U);
   EXPECT_EQ(stances_seen.count("relax"), 1U);
   EXPECT_EQ(stances_seen.count("steer"), 1U);
+  // the held-back rule above is checked on rows that exist: this run holds
+  // a push back near a pit (about 2.5 s of its 40 s); no ball falls in it,
+  // so the pit rule guards other runs only
+  EXPECT_GT(held_back_rows, 0);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "haptics/role_exchange.h"
 #include "haptics/segment.h"
@@ -41,6 +42,18 @@ double histogram_percentile(const std::array<std::uint32_t, kFeltForceBins>& bin
     if (seen >= rank) return std::min(static_cast<double>(i + 1) * kFeltForceBin_N, max_N);
   }
   return max_N;
+}
+
+// the squared distance from q to the nearest edge of the polygon
+double edge_distance_u2(const std::array<Eigen::Vector2d, kMaxPitCorners>& corners, int n,
+                        const Eigen::Vector2d& q) noexcept {
+  double d2 = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector2d& a = corners[static_cast<std::size_t>(i)];
+    const Eigen::Vector2d& b = corners[static_cast<std::size_t>((i + 1) % n)];
+    d2 = std::min(d2, (q - haptics::nearest_on_segment(a, b, q)).squaredNorm());
+  }
+  return d2;
 }
 
 double ratio(double num, double den) noexcept {
@@ -198,6 +211,36 @@ void TrialMeasurer::add_rectangle(const Sample& s) noexcept {
   ++ticks_;
 }
 
+TrialMeasurer::TrialMeasurer(const MeasuresParams& params) : p_(params) {
+  for (std::size_t i = 0; i < static_cast<std::size_t>(p_.pits); ++i) {
+    const int n = p_.pit_corner_count[i];
+    Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+    for (int c = 0; c < n; ++c) centre += p_.pit_corners_u[i][static_cast<std::size_t>(c)];
+    if (n > 0) centre /= n;
+    double radius = 0.0;
+    for (int c = 0; c < n; ++c) {
+      radius = std::max(radius, (p_.pit_corners_u[i][static_cast<std::size_t>(c)] - centre).norm());
+    }
+    pit_centre_u_[i] = centre;
+    pit_radius_u_[i] = radius;
+  }
+}
+
+// the ticks with the ball in a pit (the game's fall, and the way out of it)
+// do not count: the ticks before the fall have brought the clearance to
+// about 0. Squared distances; the root is taken when the trial closes
+void TrialMeasurer::add_pit_clearance(const Sample& s) noexcept {
+  if (s.game.in_pit >= 0) return;
+  const double least = std::sqrt(std::min(pit_clearance_min_u2_, 1e150));
+  for (std::size_t i = 0; i < static_cast<std::size_t>(p_.pits); ++i) {
+    const double reach = least + pit_radius_u_[i];
+    if ((s.ball_u - pit_centre_u_[i]).squaredNorm() >= reach * reach) continue;
+    pit_clearance_min_u2_ =
+        std::min(pit_clearance_min_u2_,
+                 edge_distance_u2(p_.pit_corners_u[i], p_.pit_corner_count[i], s.ball_u));
+  }
+}
+
 void TrialMeasurer::add_sample(const Sample& s) noexcept {
   if (!trial_started_) {
     trial_start_s_ = s.t_s;
@@ -207,6 +250,7 @@ void TrialMeasurer::add_sample(const Sample& s) noexcept {
   add_segment_tick(s);
   add_interval(s);
   add_rectangle(s);
+  add_pit_clearance(s);
   previous_ = s;
   has_previous_ = true;
 }
@@ -254,6 +298,9 @@ void TrialMeasurer::close(const Event& e) noexcept {
   m.felt_force_mean_N = ticks_ > 0 ? felt_force_sum_N_ / ticks : 0.0;
   m.felt_force_p95_N = histogram_percentile(felt_force_bins_, ticks_, m.felt_force_max_N);
   m.disagreement_time_s = static_cast<double>(disagreement_ticks_) * dt;
+  m.pit_clearance_min_u = pit_clearance_min_u2_ < kNoClearanceYet_u2
+                              ? std::sqrt(pit_clearance_min_u2_)
+                              : std::numeric_limits<double>::quiet_NaN();
   last_ = m;
   open_ = TrialMeasures{};
   segment_ = Segment{};
@@ -262,6 +309,7 @@ void TrialMeasurer::close(const Event& e) noexcept {
   state_ticks_ = {};
   disagreement_ticks_ = 0;
   felt_force_sum_N_ = 0.0;
+  pit_clearance_min_u2_ = kNoClearanceYet_u2;
   felt_force_bins_.fill(0);
   trial_started_ = false;
 }

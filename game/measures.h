@@ -115,6 +115,10 @@ struct TrialMeasures {
   double felt_force_max_N = 0.0;
   double disagreement_time_s = 0.0;
   double disagreement_impulse_N_s = 0.0;
+  // the least distance from the ball's centre to a pit's edge over the ticks
+  // the ball is not in a pit (a fall is the centre crossing an edge): how
+  // near the trial came to a fault; NaN in a level without pits
+  double pit_clearance_min_u = 0.0;
 };
 
 // the measures of the open trial, fed tick by tick: add_sample with the
@@ -122,13 +126,15 @@ struct TrialMeasures {
 // closes the trial (its measures in last()) and opens the next
 class TrialMeasurer {
  public:
-  explicit TrialMeasurer(const MeasuresParams& params) : p_(params) {}
+  explicit TrialMeasurer(const MeasuresParams& params);
   void add_sample(const Sample& s) noexcept;
   // true when the event closed a trial
   bool add_event(const Event& e, const Sample& s) noexcept;
   const TrialMeasures& last() const noexcept { return last_; }
 
  private:
+  // the squared pit clearance before the trial's first tick outside a pit
+  static constexpr double kNoClearanceYet_u2 = 1e300;
   // the straight segment from the last target's centre to the current one's
   struct Segment {
     bool active = false;
@@ -145,6 +151,7 @@ class TrialMeasurer {
   void add_interval(const Sample& s) noexcept;
   void add_rectangle(const Sample& s) noexcept;
   void add_exchange(const Event& e, const Sample& s) noexcept;
+  void add_pit_clearance(const Sample& s) noexcept;
   void close(const Event& e) noexcept;
 
   MeasuresParams p_;
@@ -160,6 +167,11 @@ class TrialMeasurer {
   std::array<std::array<std::int64_t, 4>, 2> state_ticks_{};
   std::int64_t disagreement_ticks_ = 0;
   double felt_force_sum_N_ = 0.0;
+  // a circle round each pit (centre of its corners, radius to the farthest):
+  // a pit whose circle lies farther than the least clearance yet is skipped
+  std::array<Eigen::Vector2d, kMaxPits> pit_centre_u_{};
+  std::array<double, kMaxPits> pit_radius_u_{};
+  double pit_clearance_min_u2_ = kNoClearanceYet_u2;
   std::array<std::uint32_t, kFeltForceBins> felt_force_bins_{};
 };
 

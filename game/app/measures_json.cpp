@@ -1,5 +1,7 @@
 #include "game/app/measures_json.h"
 
+#include <cmath>
+
 namespace hb::game::app {
 namespace {
 
@@ -78,6 +80,10 @@ void add_measures_json(const TrialMeasures& m, nlohmann::json& r) {
   r["felt_force_max_N"] = m.felt_force_max_N;
   r["disagreement_time_s"] = m.disagreement_time_s;
   r["disagreement_impulse_N_s"] = m.disagreement_impulse_N_s;
+  // null where no tick could have one (a level without pits)
+  r["pit_clearance_min_u"] = std::isfinite(m.pit_clearance_min_u)
+                                 ? nlohmann::json(m.pit_clearance_min_u)
+                                 : nlohmann::json(nullptr);
 }
 
 nlohmann::json trial_json(const TrialRecord& t) {

@@ -4,6 +4,8 @@
 #include "game/measures.h"
 
 #include <algorithm>
+#include <cmath>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -211,6 +213,69 @@ TEST(Measures, AClosedTrialStartsTheNextFromZero) {
   m.add_event(trial_end(1.0), s);
   EXPECT_EQ(m.last().felt_force_max_N, 0.0);
   EXPECT_EQ(m.last().felt_force_p95_N, 0.0);
+}
+
+// the pit of two_targets() is the square [20, 24] x [20, 24]; a ball whose
+// centre is in it is in the pit, as the game's rules would have it
+TrialMeasures pass_by(const std::vector<Eigen::Vector2d>& path) {
+  TrialMeasurer m(two_targets());
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    Sample s = at(static_cast<int>(k), path[k], 0, 0);
+    const bool in =
+        path[k].x() >= 20.0 && path[k].x() <= 24.0 && path[k].y() >= 20.0 && path[k].y() <= 24.0;
+    s.game.in_pit = in ? 0 : -1;
+    m.add_sample(s);
+  }
+  const Sample last = at(static_cast<int>(path.size()), path.back(), 0, 0);
+  m.add_event(trial_end(1.0), last);
+  return m.last();
+}
+
+TEST(Measures, PitClearanceIsTheLeastDistanceFromTheCentreToAPitEdge) {
+  // along z = 18 under the pit's lower edge, then round its corner (24, 24)
+  std::vector<Eigen::Vector2d> path;
+  for (int k = 0; k <= 100; ++k) path.emplace_back(10.0 + 0.2 * k, 18.0);
+  EXPECT_NEAR(pass_by(path).pit_clearance_min_u, 2.0, 1e-12);
+  path.clear();
+  for (int k = 0; k <= 100; ++k) path.emplace_back(30.0 - 0.04 * k, 30.0 - 0.04 * k);
+  EXPECT_NEAR(pass_by(path).pit_clearance_min_u, 2.0 * std::sqrt(2.0), 1e-12);
+  // far from the pit first, so that the pit is skipped for a while
+  path.clear();
+  for (int k = 0; k <= 100; ++k) path.emplace_back(-30.0 + 0.5 * k, 19.5);
+  EXPECT_NEAR(pass_by(path).pit_clearance_min_u, 0.5, 1e-12);
+}
+
+TEST(Measures, PitClearanceOfAFallIsItsLastTickOutside) {
+  // from 2 u below the pit into its middle, 0.01 u a tick, then back out to
+  // 1 u below it
+  std::vector<Eigen::Vector2d> path;
+  for (int k = 0; k <= 400; ++k) path.emplace_back(22.0, 18.0 + 0.01 * k);
+  for (int k = 0; k <= 300; ++k) path.emplace_back(22.0, 22.0 - 0.01 * k);
+  const double clearance = pass_by(path).pit_clearance_min_u;
+  EXPECT_GE(clearance, 0.0);
+  EXPECT_LE(clearance, 0.01 + 1e-9);
+}
+
+TEST(Measures, PitClearanceLeavesOutTheTicksInAPit) {
+  // 1 u below the pit, then in it 0.2 u inside its edge
+  const TrialMeasures t = pass_by({{22.0, 19.0}, {22.0, 20.2}, {22.0, 20.2}});
+  EXPECT_NEAR(t.pit_clearance_min_u, 1.0, 1e-12);
+}
+
+TEST(Measures, PitClearanceIsNaNWithoutPitsAndStartsAfreshEachTrial) {
+  MeasuresParams p = two_targets();
+  p.pits = 0;
+  TrialMeasurer none(p);
+  none.add_sample(at(0, {21.0, 21.0}, 0, 0));
+  none.add_event(trial_end(1.0), at(1, {21.0, 21.0}, 0, 0));
+  EXPECT_TRUE(std::isnan(none.last().pit_clearance_min_u));
+  TrialMeasurer m(two_targets());
+  m.add_sample(at(0, {22.0, 19.0}, 0, 0));
+  m.add_event(trial_end(1.0), at(1, {22.0, 19.0}, 0, 0));
+  EXPECT_NEAR(m.last().pit_clearance_min_u, 1.0, 1e-12);
+  m.add_sample(at(2, {22.0, 15.0}, 0, 0));
+  m.add_event(trial_end(1.0), at(3, {22.0, 15.0}, 0, 0));
+  EXPECT_NEAR(m.last().pit_clearance_min_u, 5.0, 1e-12);
 }
 
 }  // namespace

@@ -59,6 +59,13 @@ TEST_P(MeasureAgrees, WithTheSummaryToTheLastDigit) {
   EXPECT_GT(t["e_h_N_u"].get<double>(), 0.0);
   EXPECT_GT(t["felt_force_max_N"].get<double>(), 0.0);
   EXPECT_LE(t["felt_force_p95_N"].get<double>(), t["felt_force_max_N"].get<double>());
+  // the original game has no pits, so no clearance from one
+  if (std::string(game) == "original") {
+    EXPECT_TRUE(t["pit_clearance_min_u"].is_null());
+  } else {
+    EXPECT_GT(t["pit_clearance_min_u"].get<double>(), 0.0);
+    EXPECT_LT(t["pit_clearance_min_u"].get<double>(), 20.0);
+  }
   // the CSV's cells are the JSON's numbers, printed alike
   const Result csv = run_hapticboard("measure " + quoted(dir / "log.csv") + " --events " +
                                      quoted(dir / "events.jsonl") + " --format csv");
@@ -71,8 +78,9 @@ TEST_P(MeasureAgrees, WithTheSummaryToTheLastDigit) {
   const auto names = csv_cells(header);
   const auto cells = csv_cells(row);
   ASSERT_EQ(names.size(), cells.size());
-  for (const char* key : {"completion_time_s", "path_deviation_u2", "itae_u_s2", "eta_total",
-                          "w_total_N_u", "disagreement_impulse_N_s", "spring_energy_N_u_s"}) {
+  for (const char* key :
+       {"completion_time_s", "path_deviation_u2", "itae_u_s2", "eta_total", "w_total_N_u",
+        "disagreement_impulse_N_s", "spring_energy_N_u_s", "pit_clearance_min_u"}) {
     const auto at = std::find(names.begin(), names.end(), key) - names.begin();
     ASSERT_LT(static_cast<std::size_t>(at), names.size()) << key;
     EXPECT_EQ(cells[static_cast<std::size_t>(at)], t[key].dump()) << key;

@@ -2,15 +2,20 @@
 # from trials.csv's per-trial columns (docs/measures.md): where the human
 # took and handed over control (the counts behind thesis Figure 3.22,
 # L659, L699), the human's share of control trial by trial (Figure 3.23,
-# L706), and the force felt at the stylus against the device's 0-4 N
-# (L222, L801). No statistical tests: counts, means and maxima of the
-# evaluation trials.
+# L706), the force felt at the stylus against the device's 0-4 N
+# (L222, L801), and how near the ball came to the pits (beyond the thesis:
+# its faults ordered by nearness, docs/measures.md). No statistical tests:
+# counts, means and extremes of the evaluation trials.
 
 kPlaces <- c(outside = "outside", at_entrance = "at an entrance", at_exit = "at an exit",
              in_pit = "in a pit")
 kInitiatives <- c(took = "took control", handed = "handed over control")
 # the thesis's forces "vary between 0-4 N" (L222)
 kDeviceRange_N <- 4
+
+# a near miss: the ball's centre within this many u of a pit's edge (a
+# choice: two thirds of the modified game's 1.5 u ball radius)
+kNearMiss_u <- 1
 
 place_columns <- function(initiative) paste0("human_", initiative, "_", names(kPlaces))
 
@@ -63,11 +68,27 @@ felt_force_table <- function(study) {
   }))
 }
 
+pit_clearance_table <- function(study) {
+  col <- "pit_clearance_min_u"
+  if (!(col %in% names(study$values))) return(NULL)
+  d <- trial_values(study, c(col, intersect("faults", names(study$values))))
+  if (nrow(d) == 0) return(NULL)
+  do.call(rbind, lapply(order_conditions(unique(d$condition)), function(cond) {
+    # a trial without a clearance (a level without pits) does not count
+    x <- d[d$condition == cond & !is.na(d[[col]]), ]
+    near <- sum(x[[col]] < kNearMiss_u)
+    data.frame(condition = cond, trials = nrow(x),
+               faults = if ("faults" %in% names(x)) sum(x$faults) else NA,
+               within_1_u = near, within_1_u_percent = if (nrow(x) > 0) 100 * near / nrow(x) else NA,
+               least_u = if (nrow(x) > 0) min(x[[col]]) else NA, mean_u = mean(x[[col]]))
+  }))
+}
+
 # the tables as the report shows them: counts as integers, the rest to 3
 # decimals; NULL entries where trials.csv lacks the columns
 exchange_tables <- function(study) {
   list(places = exchange_place_table(study), share = share_by_trial_table(study),
-       force = felt_force_table(study))
+       force = felt_force_table(study), clearance = pit_clearance_table(study))
 }
 
 shown <- function(t, integer_cols) {
@@ -103,9 +124,17 @@ felt_force_blocks <- function(tables) {
                    "above_4_N: trials whose largest force felt passed 4 N; mean_p95_N: the mean of the trials' 95th percentiles."))
 }
 
+pit_clearance_blocks <- function(tables) {
+  if (is.null(tables$clearance)) return(list())
+  list(block_heading("Nearness to the pits", 2),
+       block_table(shown(tables$clearance, c("trials", "faults", "within_1_u")),
+                   "The least distance of the ball's centre to a pit's edge in each evaluation trial (beyond the thesis; its faults, Figure 3.20)",
+                   "within_1_u: trials whose ball came within 1 u of a pit's edge (a trial with a fall counts); least_u, mean_u: the least and the mean of the trials' clearances."))
+}
+
 write_exchange_csv <- function(tables, dir) {
   files <- c(places = "exchange_places.csv", share = "control_share_by_trial.csv",
-             force = "felt_force.csv")
+             force = "felt_force.csv", clearance = "pit_clearance.csv")
   for (k in names(files)) {
     t <- tables[[k]]
     if (is.null(t)) next

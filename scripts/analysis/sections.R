@@ -168,7 +168,8 @@ build_report <- function(study, responses, o, path, tmp) {
   blocks <- c(blocks, measure_sections(study, main, other, rule, tmp))
   blocks <- c(blocks, outlier_blocks(if (rule) main else other, study, rule))
   tables <- exchange_tables(study)
-  blocks <- c(blocks, role_exchange_blocks(study, tables, o, path, tmp), felt_force_blocks(tables))
+  blocks <- c(blocks, role_exchange_blocks(study, tables, o, path, tmp), felt_force_blocks(tables),
+              pit_clearance_blocks(tables))
   write_csv_tables(study, main, other, rule, tmp)
   write_exchange_csv(tables, file.path(tmp, "tables"))
   if (!is.null(responses)) blocks <- c(blocks, questionnaire_blocks(responses, study, tmp))

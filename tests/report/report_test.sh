@@ -130,6 +130,10 @@ PY
 # RE (0.1 + 0.2 + 0.3) / 3 and (0.4 + 0.5 + 0.6) / 3; VHC 0.3 and
 # (0 + 0.3 + 0.6) / 3. Largest forces: RE 4.5, 4.5, 3.9, 3.9, 4.0, 4.0 (4.0
 # is not above 4 N): 2 of 6, mean 24.8 / 6; VHC 5, 5, 2, 2, 6, 1: 3 of 6.
+# Pit clearances (the practice row's 0 and 9 faults must not count): EC 0.5,
+# 2, 1, 3, 2.5, 0 with 1 fault: 2 within 1 u (1.0 is not), least 0, mean
+# 9 / 6; RE 2, 2.5, 3, 2, 0.9, 2.6: 1, 0.9, 13 / 6; VHC 2, missing, 3, 3,
+# 1.5, 2.5: 5 trials, 0 within, 1.5, 12 / 5.
 case_exchange_tables() {
   local out="$work/report_exchanges"
   rm -rf "$out"
@@ -160,8 +164,18 @@ for c, w in want.items():
            float(r["mean_max_N"]), float(r["mean_p95_N"]))
     if got[:2] != w[:2] or any(abs(g - x) > 1e-9 for g, x in zip(got[2:], w[2:])):
         sys.exit(f"felt force {c}: {got}, by hand {w}")
+near = {r["condition"]: r for r in rows("pit_clearance.csv")}
+want = {"EC": (6, 1, 2, 100 / 3, 0.0, 1.5), "RE": (6, 0, 1, 100 / 6, 0.9, 13 / 6),
+        "VHC": (5, 0, 0, 0.0, 1.5, 2.4)}
+for c, w in want.items():
+    r = near[c]
+    got = (int(r["trials"]), int(r["faults"]), int(r["within_1_u"]), float(r["within_1_u_percent"]),
+           float(r["least_u"]), float(r["mean_u"]))
+    if got[:3] != w[:3] or any(abs(g - x) > 1e-9 for g, x in zip(got[3:], w[3:])):
+        sys.exit(f"pit clearance {c}: {got}, by hand {w}")
 PY
   grep -q '^## Force felt at the stylus' "$out/report.md" || fail "no force felt section"
+  grep -q '^## Nearness to the pits' "$out/report.md" || fail "no nearness section"
   grep -q '| RE | took control | 21 | 9 | 0 | 1 | 31 |' "$out/report.md" || fail "report.md's places row differs"
 }
 

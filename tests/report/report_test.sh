@@ -155,24 +155,23 @@ for c, w in {"RE": (0.2, 0.5), "VHC": (0.3, 0.3)}.items():
         sys.exit(f"share {c}: {share.get(c)}, by hand {w}")
 if set(share) != {"RE", "VHC"}:
     sys.exit(f"share has conditions {sorted(share)}, not RE and VHC")
-force = {r["condition"]: r for r in rows("felt_force.csv")}
-want = {"EC": (6, 0, 0.0, 3.0, 3.0, 2.5), "RE": (6, 2, 100 / 3, 4.5, 24.8 / 6, 2.0),
-        "VHC": (6, 3, 50.0, 6.0, 3.5, 1.5)}
-for c, w in want.items():
-    r = force[c]
-    got = (int(r["trials"]), int(r["above_4_N"]), float(r["above_4_N_percent"]), float(r["largest_max_N"]),
-           float(r["mean_max_N"]), float(r["mean_p95_N"]))
-    if got[:2] != w[:2] or any(abs(g - x) > 1e-9 for g, x in zip(got[2:], w[2:])):
-        sys.exit(f"felt force {c}: {got}, by hand {w}")
-near = {r["condition"]: r for r in rows("pit_clearance.csv")}
-want = {"EC": (6, 1, 2, 100 / 3, 0.0, 1.5), "RE": (6, 0, 1, 100 / 6, 0.9, 13 / 6),
-        "VHC": (5, 0, 0, 0.0, 1.5, 2.4)}
-for c, w in want.items():
-    r = near[c]
-    got = (int(r["trials"]), int(r["faults"]), int(r["within_1_u"]), float(r["within_1_u_percent"]),
-           float(r["least_u"]), float(r["mean_u"]))
-    if got[:3] != w[:3] or any(abs(g - x) > 1e-9 for g, x in zip(got[3:], w[3:])):
-        sys.exit(f"pit clearance {c}: {got}, by hand {w}")
+# a table's rows by condition against the hand's: the first fields whole
+# numbers (equal), the rest to 1e-9
+def by_hand(name, counts, reals, want):
+    table = {r["condition"]: r for r in rows(name)}
+    for c, w in want.items():
+        got = tuple(int(table[c][k]) for k in counts) + tuple(float(table[c][k]) for k in reals)
+        n = len(counts)
+        if got[:n] != w[:n] or any(abs(g - x) > 1e-9 for g, x in zip(got[n:], w[n:])):
+            sys.exit(f"{name} {c}: {got}, by hand {w}")
+by_hand("felt_force.csv", ("trials", "above_4_N"),
+        ("above_4_N_percent", "largest_max_N", "mean_max_N", "mean_p95_N"),
+        {"EC": (6, 0, 0.0, 3.0, 3.0, 2.5), "RE": (6, 2, 100 / 3, 4.5, 24.8 / 6, 2.0),
+         "VHC": (6, 3, 50.0, 6.0, 3.5, 1.5)})
+by_hand("pit_clearance.csv", ("trials", "faults", "within_1_u"),
+        ("within_1_u_percent", "least_u", "mean_u"),
+        {"EC": (6, 1, 2, 100 / 3, 0.0, 1.5), "RE": (6, 0, 1, 100 / 6, 0.9, 13 / 6),
+         "VHC": (5, 0, 0, 0.0, 1.5, 2.4)})
 PY
   grep -q '^## Force felt at the stylus' "$out/report.md" || fail "no force felt section"
   grep -q '^## Nearness to the pits' "$out/report.md" || fail "no nearness section"

@@ -29,6 +29,7 @@ std::vector<std::string> rscript_arguments(const ReportOptions& o, const std::st
   std::vector<std::string> argv = {"Rscript", "--vanilla", script, "--in", o.input};
   const std::pair<const char*, const std::string*> valued[] = {{"--out", &o.out},
                                                                {"--measures", &o.measures},
+                                                               {"--cases", &o.cases},
                                                                {"--responses", &o.responses},
                                                                {"--log", &o.log}};
   for (const auto& [flag, value] : valued) {
@@ -52,6 +53,11 @@ CLI::App* add_report_command(CLI::App& app, ReportOptions& o) {
                      "measures to test, comma-separated, or 'all' (default: the thesis's)");
   report->add_flag("--no-outliers", o.no_outliers,
                    "main tests without the outlier rule (it is shown the other way too)");
+  report
+      ->add_option("--cases", o.cases,
+                   "what the tests take as a case: subject (trials averaged, the default) or "
+                   "trial (each subject x trial, as the thesis's SPSS analysis did)")
+      ->check(CLI::IsMember({"subject", "trial"}));
   report->add_option("--out", o.out, "the report's folder (default: report/ beside the input)");
   report->add_option("--responses", o.responses,
                      "questionnaire responses (default: responses.csv in the study's folder)");

@@ -1,9 +1,9 @@
 #pragma once
-// `hapticboard report DIR|CSV [--measures NAMES] [--no-outliers] [--out DIR]
-// [--responses CSV] [--log CSV]`: the thesis's analysis of a study
-// (docs/report.md). The statistics, tables and figures are R's (afex,
-// emmeans, ggplot2): this command finds scripts/analysis/report.R and runs
-// it with Rscript, whose exit status it returns (2 on bad input).
+// `hapticboard report DIR|CSV [--measures NAMES] [--no-outliers]
+// [--cases subject|trial] [--out DIR] [--responses CSV] [--log CSV]`: the thesis's analysis of a
+// study (docs/report.md). The statistics, tables and figures are R's (afex, emmeans, ggplot2): this
+// command finds scripts/analysis/report.R and runs it with Rscript, whose exit status it returns (2
+// on bad input).
 
 #include <string>
 #include <vector>
@@ -19,6 +19,9 @@ struct ReportOptions {
   std::string out;    // default: report/ beside the input
   std::string measures;
   bool no_outliers = false;
+  // the tests' unit: "subject" (trials averaged) or "trial" (each subject x
+  // trial a case, the thesis's analysis; docs/report.md "Cases")
+  std::string cases = "subject";
   std::string responses;
   std::string log;
 };

@@ -113,9 +113,24 @@ check_unique_cells <- function(d, path, has_trial) {
   }
 }
 
+# the unit of the tests (docs/report.md "Cases"): "subject", each subject's
+# trials averaged per condition; or "trial", each subject x trial number a
+# case of its own, as the thesis's SPSS analysis took them (its error df)
+kCases <- c("subject", "trial")
+
+# the ids the tests take as cases: the subjects, or subject:trial
+case_ids <- function(d, keep, cases, path) {
+  if (cases == "subject") return(d$subject[keep])
+  if (!("trial" %in% names(d))) {
+    fail_input(path, 1, "--cases", "'trial' needs a trial column (the header has none)")
+  }
+  paste(d$subject[keep], d$trial[keep], sep = ":")
+}
+
 # the study: one long frame (subject, condition, measure, value) of the
-# main phase's trials, the design, the conditions in the thesis's order
-read_measures <- function(path, wanted) {
+# main phase's trials, where subject is the case the tests take (see
+# kCases), the design, the conditions in the thesis's order
+read_measures <- function(path, wanted, cases = "subject") {
   d <- read_csv_text(path)
   require_columns(d, path, c("subject", "condition"))
   nonempty_column(d, path, "subject")
@@ -138,11 +153,13 @@ read_measures <- function(path, wanted) {
   }
   check_unique_cells(d[keep, ], path, has_trial)
   measures <- choose_measures(wanted, names(values), design, path)
+  ids <- case_ids(d, keep, cases, path)
   long <- do.call(rbind, lapply(measures, function(m) {
-    data.frame(subject = d$subject[keep], condition = d$condition[keep], measure = m,
+    data.frame(subject = ids, condition = d$condition[keep], measure = m,
                value = values[[m]][keep])
   }))
   list(long = long, design = design, measures = measures, phase_note = phase_note,
+       cases = cases, subjects = unique(d$subject[keep]),
        conditions = order_conditions(unique(d$condition[keep])), rows = nrow(d),
        trial = if (has_trial) d$trial[keep] else NULL, raw = d, values = values, keep = keep)
 }

@@ -1,7 +1,8 @@
 # hapticboard report: the thesis's analysis of a study (docs/report.md).
 # Run by `hapticboard report` (game/app/report_command.cpp) as
 #   Rscript --vanilla report.R --in DIR|CSV --out DIR [--measures A,B|all]
-#     [--no-outliers] [--responses CSV] [--log CSV] [--questionnaires DIR]
+#     [--no-outliers] [--cases subject|trial] [--responses CSV] [--log CSV]
+#     [--questionnaires DIR]
 # Exit status: 0 done, 2 bad input (one line naming file, line and column),
 # 1 any other failure. The report is built in a temporary folder beside
 # --out and renamed into place at the end.
@@ -15,13 +16,16 @@ for (f in c("input.R", "stats.R", "measures.R", "tables.R", "render.R", "figures
   source(file.path(analysis_dir, f))
 }
 
-kUsage <- "report.R --in DIR|CSV --out DIR [--measures A,B|all] [--no-outliers] [--responses CSV] [--log CSV]"
+kUsage <- paste("report.R --in DIR|CSV --out DIR [--measures A,B|all] [--no-outliers]",
+                "[--cases subject|trial] [--responses CSV] [--log CSV]")
 
 parse_args <- function(args) {
   o <- list(outliers = TRUE, measures = character(0), responses = "", log = "", out = "", input = "",
+            cases = "subject",
             questionnaires = file.path(analysis_dir, "..", "..", "assets", "questionnaires"))
   valued <- c("--in" = "input", "--out" = "out", "--measures" = "measures",
-              "--responses" = "responses", "--log" = "log", "--questionnaires" = "questionnaires")
+              "--responses" = "responses", "--log" = "log", "--questionnaires" = "questionnaires",
+              "--cases" = "cases")
   i <- 1
   while (i <= length(args)) {
     a <- args[i]
@@ -37,6 +41,9 @@ parse_args <- function(args) {
     i <- i + 1
   }
   if (!nzchar(o$input)) fail_input("", 0, "--in", "required")
+  if (!(o$cases %in% kCases)) {
+    fail_input("", 0, "--cases", paste0(quoted(o$cases), " is not one of ", paste(kCases, collapse = ", ")))
+  }
   if (length(o$measures) == 1) o$measures <- trimws(strsplit(o$measures, ",")[[1]])
   o
 }
@@ -82,7 +89,7 @@ main <- function(args) {
   path <- input_file(o$input)
   if (!nzchar(o$out)) o$out <- default_out(o$input)
   check_out(o$out)
-  study <- read_measures(path, o$measures)
+  study <- read_measures(path, o$measures, o$cases)
   responses <- NULL
   resp_path <- o$responses
   if (!nzchar(resp_path) && dir.exists(o$input) && file.exists(file.path(o$input, "responses.csv"))) {

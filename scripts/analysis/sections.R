@@ -41,13 +41,13 @@ report_groups <- function(study) {
   groups
 }
 
-left_out_warnings <- function(results, what) {
+left_out_warnings <- function(results, what, unit = "subject") {
   out <- character(0)
   for (m in names(results)) {
     d <- results[[m]]$dropped
     if (length(d) == 0) next
-    line <- sprintf("%s: %d subject(s) left out of the within-subject tests for lacking a condition: %s",
-                    m, length(d), paste(d, collapse = ", "))
+    line <- sprintf("%s: %d %s(s) left out of the within-subject tests for lacking a condition: %s",
+                    m, length(d), unit, paste(d, collapse = ", "))
     message("hapticboard: warning: ", what, " ", line)
     out <- c(out, line)
   }
@@ -62,7 +62,7 @@ subjects_without_rows <- function(input, study) {
   m <- tryCatch(jsonlite::fromJSON(f, simplifyVector = FALSE),
                 error = function(e) fail_input(f, 0, "", "not a study's manifest (JSON)"))
   named <- vapply(m$participants, function(p) as.character(p$subject), "")
-  missing <- setdiff(named, as.character(unique(study$long$subject)))
+  missing <- setdiff(named, as.character(study$subjects))
   if (length(missing) == 0) return(character(0))
   line <- sprintf("%d subject(s) of the study's manifest have no trial in trials.csv and are in no test: %s",
                   length(missing), paste(missing, collapse = ", "))
@@ -88,12 +88,21 @@ group_test_blocks <- function(g, results, study, rule) {
                    paste0(g$title, ": pairwise comparisons in full (emmeans), ", rule_name(rule))))
 }
 
+# what the tests take as a case (docs/report.md "Cases")
+cases_note <- function(study) {
+  if (study$cases == "subject") return("trials averaged per subject x condition before the tests")
+  sprintf(paste("each subject x trial number a case (%d cases; `--cases trial`, the unit of the",
+                "thesis's SPSS analysis, docs/report.md): the trials of one subject are not",
+                "independent, so these p-values are smaller than they should be"),
+          length(unique(study$long$subject)))
+}
+
 input_blocks <- function(study, path, rule, n_subjects) {
   items <- c(sprintf("input: `%s` (%d rows)", path, study$rows),
              sprintf("design: %s; %d subjects; conditions %s", ifelse(nzchar(study$design), study$design, "not given"),
                      n_subjects, paste(study$conditions, collapse = ", ")),
              if (nzchar(study$phase_note)) study$phase_note,
-             "trials averaged per subject x condition before the tests",
+             cases_note(study),
              sprintf("main tests %s (more than 3 IQR beyond the quartiles of a condition replaced by the grand mean, thesis L608-612); the other way in section \"%s\"",
                      rule_name(rule), "The main tests the other way"),
              if (analysis_method(study$design) == "ttest") "experiment I: paired t-tests (thesis L362)" else
@@ -159,8 +168,9 @@ build_report <- function(study, responses, o, path, tmp) {
   rule <- o$outliers
   main <- analyse_all(study, rule)
   other <- analyse_all(study, !rule)
-  warnings <- c(subjects_without_rows(o$input, study), left_out_warnings(main, "measure"))
-  n_subjects <- length(unique(study$long$subject))
+  unit <- if (study$cases == "trial") "subject:trial" else "subject"
+  warnings <- c(subjects_without_rows(o$input, study), left_out_warnings(main, "measure", unit))
+  n_subjects <- length(study$subjects)
   blocks <- c(list(block_heading("Analysis report", 1)), input_blocks(study, path, rule, n_subjects))
   left <- if (length(warnings) == 0) "No subject was left out: every subject has every condition in every measure." else
     warnings

@@ -1,6 +1,8 @@
 # Checks a report's numbers against R's libraries called here directly
 # (issue 14 §5). Usage:
 #   Rscript check_report.R afex STUDY_DIR REPORT_DIR   exp2: ANOVA + pairwise
+#   Rscript check_report.R afex-trials STUDY_DIR REPORT_DIR
+#                         the same of a report made with --cases trial
 #   Rscript check_report.R ttest STUDY_DIR REPORT_DIR  exp1: paired t-tests
 # Exits 1 naming the first number that differs by more than 1e-6.
 
@@ -26,11 +28,13 @@ same <- function(what, got, want) {
   if (length(bad) > 0) fail(what, ": report ", got[bad[1]], ", direct ", want[bad[1]])
 }
 
-# the evaluation trials of trials.csv averaged per subject x condition,
-# written here without the report's code
-subject_means <- function(measure) {
+# the evaluation trials of trials.csv averaged per subject x condition, or
+# with `by_trial` each subject x trial number as a case of its own, written
+# here without the report's code
+subject_means <- function(measure, by_trial = FALSE) {
   d <- read.csv(file.path(study, "trials.csv"))
   d <- d[d$phase == "evaluation", ]
+  if (by_trial) d$subject <- paste(d$subject, d$trial, sep = ":")
   if (measure == "e_total_N_u") d$e_total_N_u <- d$e_h_N_u + d$e_c_N_u
   if (measure == "e_total_per_s_N_u_per_s") {
     d$e_total_per_s_N_u_per_s <- d$e_h_per_s_N_u_per_s + d$e_c_per_s_N_u_per_s
@@ -61,7 +65,7 @@ direct_anova <- function(cells, levels) {
   list(a = a, pw = pw, w = if (has_test) sph[1, "Test statistic"] else NA_real_)
 }
 
-check_anova <- function() {
+check_anova <- function(by_trial = FALSE) {
   anova <- read.csv(file.path(report, "tables", "anova.csv"))
   pairwise <- read.csv(file.path(report, "tables", "pairwise.csv"))
   levels <- c("EC", "RE", "VHC")
@@ -69,7 +73,7 @@ check_anova <- function() {
     rows <- anova[anova$outlier_rule == rule, ]
     if (nrow(rows) < 11) fail("anova.csv has", nrow(rows), "rows with outlier_rule", rule)
     for (m in rows$measure) {
-      cells <- if (rule) report_cells(m) else subject_means(m)
+      cells <- if (rule) report_cells(m) else subject_means(m, by_trial)
       d <- direct_anova(cells, levels)
       r <- rows[rows$measure == m, ]
       what <- paste(m, "rule", rule)
@@ -105,4 +109,12 @@ check_ttest <- function() {
   cat("check_report: t.test agrees on", nrow(rows), "rows\n")
 }
 
-if (mode == "afex") check_anova() else if (mode == "ttest") check_ttest() else fail("unknown mode", mode)
+if (mode == "afex") {
+  check_anova()
+} else if (mode == "afex-trials") {
+  check_anova(by_trial = TRUE)
+} else if (mode == "ttest") {
+  check_ttest()
+} else {
+  fail("unknown mode", mode)
+}

@@ -58,6 +58,22 @@ case_exp2() {
   Rscript --vanilla "$here/check_report.R" afex "$dir" "$out"
   "$bin" report "$dir" --out "$out.again" 2>/dev/null
   [ "$(digest "$out")" = "$(digest "$out.again")" ] || fail "two reports of one study differ"
+  # the thesis's unit: 6 subjects x 5 trials are 30 cases, so the error df
+  # is 29 times the df (6 - 1 = 5 times with trials averaged)
+  rm -rf "$out.trials"
+  "$bin" report "$dir" --cases trial --out "$out.trials" 2>/dev/null
+  grep -q 'each subject x trial number a case (30 cases' "$out.trials/report.md" ||
+    fail "the report does not say its cases"
+  Rscript --vanilla "$here/check_report.R" afex-trials "$dir" "$out.trials"
+  python3 - "$out/tables/anova.csv" "$out.trials/tables/anova.csv" <<'PY'
+import csv, sys
+for path, n in ((sys.argv[1], 6), (sys.argv[2], 30)):
+    rows = [r for r in csv.DictReader(open(path)) if r["measure"] == "completion_time_s"]
+    for r in rows:
+        ratio = float(r["df_error"]) / float(r["df"])
+        if int(r["n"]) != n or abs(ratio - (n - 1)) > 1e-9:
+            sys.exit(f"{path}: n {r['n']}, error df / df {ratio}; want {n} and {n - 1}")
+PY
 }
 
 case_exp1() {
@@ -267,6 +283,7 @@ case_bad_input() {
   rm -rf "$b" "$out"
   mkdir -p "$b"
   printf 'subject,value_s\n1,2\n' >"$b/no_condition.csv"
+  printf 'subject,condition,value_s\n1,A,2\n1,B,3\n' >"$b/no_trial.csv"
   printf 'subject,condition,value_s\n1,A,2\n2,A,abc\n' >"$b/not_number.csv"
   printf 'subject,condition,value_s\n1,A,2\n2,A\n' >"$b/short.csv"
   head -4 "$data/responses.csv" >"$b/r_text.csv"
@@ -284,6 +301,9 @@ case_bad_input() {
   expect_bad "r_item.csv:3: column 4 \(item\): no item '99' in questionnaire exp2" "$out" report "$ok" --responses "$b/r_item.csv" --out "$out"
   expect_bad "--measures: no measure 'nope'" "$out" report "$ok" --measures nope --out "$out"
   expect_bad 'bogus' "$out" report "$ok" --bogus
+  expect_bad '--cases: .*not in' "$out" report "$ok" --cases trials --out "$out"
+  expect_bad "no_trial.csv:1: --cases: 'trial' needs a trial column" "$out" report \
+    "$b/no_trial.csv" --cases trial --out "$out"
   expect_bad 'no such file or folder' "$out" report "$b/none.csv" --out "$out"
   expect_bad "no questionnaire 'nope'" "" questionnaire print nope
   expect_bad 'a .md or .pdf path' "" questionnaire print exp2 --out "$b/form.txt"

@@ -14,12 +14,19 @@ void learn_trust(const HabitParams& p, HabitState& s, bool relieved) noexcept {
   s.trust += p.trust_learning * ((relieved ? 1.0 : 0.0) - s.trust);
 }
 
-void begin_approach(const HabitParams& p, HabitState& s) noexcept {
-  if (s.relaxed_here && !s.relax_failed) learn_trust(p, s, true);
-  // a giving way cut short by the partner moving the ball on: it showed a
-  // partner that took the lead (cut short before anything moved, it showed
-  // nothing yet)
-  if (s.giving_way_ticks > 0 && s.partner_moved) learn_trust(p, s, true);
+void begin_approach(const HabitParams& p, HabitState& s, bool fell) noexcept {
+  const bool relaxing = s.relaxed_here && !s.relax_failed;
+  const bool giving_way = s.giving_way_ticks > 0;
+  if (fell) {
+    // the partner it relied on let the fault happen
+    if (relaxing || giving_way) learn_trust(p, s, false);
+  } else {
+    if (relaxing) learn_trust(p, s, true);
+    // a giving way cut short by the partner moving the ball on: it showed a
+    // partner that took the lead (cut short before anything moved, it showed
+    // nothing yet)
+    if (giving_way && s.partner_moved) learn_trust(p, s, true);
+  }
   s.relaxed_here = false;
   s.relax_failed = false;
   s.relaxed_ticks = 0;

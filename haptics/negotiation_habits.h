@@ -43,8 +43,10 @@ struct HabitState {
 
 // a new approach (the task's zone changed): a relaxed approach that was not
 // given up taught that relaxing relieves, and so did a giving way during which
-// the partner moved things; every count starts again
-void begin_approach(const HabitParams& params, HabitState& state) noexcept;
+// the partner moved things; but when the approach ended in a fault (`fell`),
+// relying on the partner, by relaxing or giving way, taught the opposite;
+// every count starts again
+void begin_approach(const HabitParams& params, HabitState& state, bool fell) noexcept;
 
 // giving way after a fight that brought nothing: true while it lasts, which
 // counts down only while the partner does not move things; at its end the

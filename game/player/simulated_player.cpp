@@ -382,12 +382,14 @@ void SimulatedPlayer::observe(const GameView& view) noexcept {
 Eigen::Vector2d SimulatedPlayer::believed_target(const GameView& view) noexcept {
   if (!view.has_target) return view.target_u;
   if (!has_highlighted_ || view.target_u != highlighted_u_) {
+    // the cylinder it just left (none before the first target)
     const Eigen::Vector2d left_u = highlighted_u_;
+    const bool left_one = has_highlighted_;
     highlighted_u_ = view.target_u;
     has_highlighted_ = true;
     state_.mistaken_ticks = 0;
     if (state_.rng.uniform() < model_.params.wrong_target_probability &&
-        other_cylinder(view, left_u, state_.wrong_target_u)) {
+        other_cylinder(view, left_one ? &left_u : nullptr, state_.wrong_target_u)) {
       state_.mistaken_ticks = model_.recheck_ticks;
     }
   }
@@ -401,12 +403,12 @@ Eigen::Vector2d SimulatedPlayer::believed_target(const GameView& view) noexcept 
 
 // the drawn cylinder nearest the ball that is neither the coloured target nor
 // the one just left; false when there is none
-bool SimulatedPlayer::other_cylinder(const GameView& view, const Eigen::Vector2d& left_u,
+bool SimulatedPlayer::other_cylinder(const GameView& view, const Eigen::Vector2d* left_u,
                                      Eigen::Vector2d& out_u) const noexcept {
   double best = INFINITY;
   for (int i = 0; i < std::min(view.cylinder_count, kViewMaxCylinders); ++i) {
     const Eigen::Vector2d& c = view.cylinders_u[static_cast<std::size_t>(i)];
-    if (c == view.target_u || c == left_u) continue;
+    if (c == view.target_u || (left_u != nullptr && c == *left_u)) continue;
     const double d = (c - view.ball_u).norm();
     if (d < best) best = d, out_u = c;
   }
@@ -439,9 +441,10 @@ void SimulatedPlayer::route(const GameView& view, const Eigen::Vector2d& target_
     for (std::size_t i = 0; i < count; ++i) {
       if ((view.obstacles[i].centre_u - target_u).norm() < 1e-6) goal = static_cast<int>(i);
     }
-    planner_.plan_from({Eigen::Vector2d(view.board_half_width_u, view.board_half_depth_u),
-                        view.ball_radius_u, std::span(view.obstacles.data(), count), goal},
-                       view.ball_u);
+    planner_.plan_from(
+        {Eigen::Vector2d(view.board_half_width_u, view.board_half_depth_u), view.ball_radius_u,
+         std::span(view.obstacles.data(), count), goal},
+        view.ball_u);
     planned_target_u_ = target_u;
     route_planned_ = true;  // once per target, even if the target is not a cylinder of the view
   }
@@ -506,7 +509,7 @@ void SimulatedPlayer::notice_cues(const Percept& s) noexcept {
 
 void SimulatedPlayer::enter_zone(PlayZone zone) noexcept {
   const PlayerParams& p = model_.params;
-  haptics::begin_approach(model_.habits, state_.habits);
+  haptics::begin_approach(model_.habits, state_.habits, zone == PlayZone::kPit);
   state_.zone = zone;
   // one decision per approach: in a hand-over zone "yield" is handing over
   // (as often as the player trusts the partner to guide), in the open it is

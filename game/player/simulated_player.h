@@ -258,7 +258,9 @@ class SimulatedPlayer final : public Stylus, public Onlooker {
   void route(const GameView& view, const Eigen::Vector2d& target_u, Percept& now) noexcept;
   void follow_target(const GameView& view, const Eigen::Vector2d& target_u) noexcept;
   Eigen::Vector2d believed_target(const GameView& view) noexcept;
-  bool other_cylinder(const GameView& view, const Eigen::Vector2d& left_u,
+  // the cylinder nearest the ball other than the target and `left_u` (when
+  // given); false when there is none
+  bool other_cylinder(const GameView& view, const Eigen::Vector2d* left_u,
                       Eigen::Vector2d& out_u) const noexcept;
   void notice_cues(const Percept& seen) noexcept;
   Eigen::Vector2d hold_posture() noexcept;

@@ -40,14 +40,14 @@ TEST(NegotiationHabits, AGivingWayCutShortByANewApproachStillTeachesWhatItShowed
   s.trust = 0.6;
   for (int t = 0; t <= 1000; ++t) lead(p, s, true, false);
   for (int t = 0; t < 50; ++t) EXPECT_TRUE(giving_way(p, s, true));
-  begin_approach(p, s);
+  begin_approach(p, s, false);
   EXPECT_DOUBLE_EQ(s.trust, 0.6 + 0.25 * 0.4);
   EXPECT_FALSE(giving_way(p, s, false));
   HabitState still;
   still.trust = 0.6;
   for (int t = 0; t <= 1000; ++t) lead(p, still, true, false);
   for (int t = 0; t < 50; ++t) EXPECT_TRUE(giving_way(p, still, false));
-  begin_approach(p, still);
+  begin_approach(p, still, false);
   EXPECT_DOUBLE_EQ(still.trust, 0.6);
 }
 
@@ -96,10 +96,31 @@ TEST(NegotiationHabits, ARelaxedApproachThatRelievesRaisesTheTrustWhenItEnds) {
   s.trust = 0.5;
   for (int t = 0; t < 2000; ++t) EXPECT_EQ(relax(p, s, true, true, true), Stance::kRelax);
   EXPECT_DOUBLE_EQ(s.trust, 0.5);  // learnt when the approach ends
-  begin_approach(p, s);
+  begin_approach(p, s, false);
   EXPECT_DOUBLE_EQ(s.trust, 0.5 + 0.25 * 0.5);
-  begin_approach(p, s);  // an approach without relaxing teaches nothing
+  begin_approach(p, s, false);  // an approach without relaxing teaches nothing
   EXPECT_DOUBLE_EQ(s.trust, 0.625);
+}
+
+// the same relaxed approach, relieved all along, ended by a fall: relying on
+// the partner brought a fault, and the trust falls instead; a giving way
+// ended by a fall too, whether or not the partner moved things
+TEST(NegotiationHabits, ARelaxedApproachOrAGivingWayThatEndsInAFallLowersTheTrust) {
+  const HabitParams p = habits();
+  HabitState s;
+  s.trust = 0.5;
+  for (int t = 0; t < 2000; ++t) relax(p, s, true, true, true);
+  begin_approach(p, s, true);
+  EXPECT_DOUBLE_EQ(s.trust, 0.5 - 0.25 * 0.5);
+  begin_approach(p, s, true);  // a fall without relying on anyone teaches nothing
+  EXPECT_DOUBLE_EQ(s.trust, 0.375);
+  HabitState g;
+  g.trust = 0.6;
+  for (int t = 0; t <= 1000; ++t) lead(p, g, true, false);
+  for (int t = 0; t < 50; ++t) EXPECT_TRUE(giving_way(p, g, true));
+  begin_approach(p, g, true);
+  EXPECT_DOUBLE_EQ(g.trust, 0.6 - 0.25 * 0.6);
+  EXPECT_FALSE(giving_way(p, g, false));
 }
 
 TEST(NegotiationHabits, ARelaxedHandNotRelievedTrustsLessAndLeadsAgainForTheApproach) {
@@ -111,7 +132,7 @@ TEST(NegotiationHabits, ARelaxedHandNotRelievedTrustsLessAndLeadsAgainForTheAppr
   EXPECT_DOUBLE_EQ(s.trust, 0.8 - 0.25 * 0.8);
   // relieved later in the same approach, it still leads; the end teaches nothing more
   EXPECT_EQ(relax(p, s, true, true, true), Stance::kSteer);
-  begin_approach(p, s);
+  begin_approach(p, s, false);
   EXPECT_DOUBLE_EQ(s.trust, 0.6);
   EXPECT_EQ(relax(p, s, true, true, true), Stance::kRelax);
 }

@@ -105,6 +105,7 @@ json player_params_json(const player::PlayerParams& p) {
           {"wrong_target_probability", p.wrong_target_probability},
           {"recheck_s", p.recheck_s},
           {"lapse_rate_per_h", p.lapse_rate_per_h},
+          {"route_clearance_u", p.route_clearance_u},
           {"play_seed", p.play_seed}};
 }
 

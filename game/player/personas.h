@@ -104,14 +104,18 @@ struct PlayerParams {
   // intent: F = kp e - kd v on the perceived ball error e and velocity v
   double kp_N_per_u = 0.4;
   double kd_Ns_per_u = 0.3;
-  // the corner frequency of the first-order low-pass on the intent
+  // the voluntary bandwidth: sets the minimum-jerk times of the arm (the
+  // half-way time of a first-order low-pass of this corner frequency) and the
+  // band of the motor noise
   double bandwidth_Hz = 3.0;
   // signal-dependent noise: SD = coefficient |command| (Harris and Wolpert 1998)
   double noise_coefficient = 0.1;
   double max_force_N = 3.0;
   // share of max_force_N used for steering; the rest is kept for taking control
   double cruise_fraction = 0.6;
-  // mass and damping of this subject's grip; the caller sets m_per_u
+  // mass and damping of this subject's hand and forearm (the arm's
+  // arm_mass_kg and arm_damping_Ns_per_m; its stiffness is not used); the
+  // caller sets m_per_u
   HandParams hand;
   // the ball centre kept this far from a pit, looking this far ahead
   double pit_margin_u = 1.5;
@@ -147,6 +151,10 @@ struct PlayerParams {
   // lapses of attention (haptics/attention_lapses.h): the rate once the time
   // on task has built up, per hour; 0: never
   double lapse_rate_per_h = 0.0;
+  // the room its route keeps from the cylinders in the original game (its
+  // own safety margin round an obstacle; the game's controller keeps
+  // haptics::PlanInput's 1.5 u)
+  double route_clearance_u = 1.5;
   // the seed of the motor noise and of the per-approach decisions
   std::uint64_t play_seed = 1;
 };

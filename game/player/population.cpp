@@ -54,9 +54,9 @@ constexpr Mapping kNoise{0.14, 0.045, {T::kSkill, -0.8}, {}, 0.04, 0.30};
 constexpr Mapping kMaxForce{3.1, 0.25, {T::kDominance, 0.6}, {T::kVigour, 0.4}, 2.2, 3.7};
 // the preferred speed: the share of the maximum used to steer
 constexpr Mapping kCruise{0.63, 0.06, {T::kVigour, 0.7}, {T::kCarefulness, -0.4}, 0.4, 0.85};
-// the grip's mass is anatomy and grip, not behaviour: no trait
+// the hand's and forearm's mass is anatomy, not behaviour: no trait
 constexpr Mapping kHandMass{0.34, 0.04, {}, {}, 0.22, 0.5};
-// co-contraction raises the grip's impedance in a careful player (Burdet et al. 2001)
+// co-contraction raises the arm's impedance in a careful player (Burdet et al. 2001)
 constexpr Mapping kHandDamping{4.3, 0.6, {T::kCarefulness, 0.5}, {}, 2.5, 6.5};
 constexpr Mapping kPitMargin{1.2, 0.5, {T::kCarefulness, 0.6}, {T::kSkill, 0.5}, 0.0, 2.5};
 constexpr Mapping kLookahead{0.33, 0.12, {T::kSkill, 0.6}, {T::kCarefulness, 0.4}, 0.0, 0.7};
@@ -90,6 +90,12 @@ constexpr Mapping kRecheck{1.8, 0.4, {T::kAttention, -0.6}, {T::kSkill, -0.4}, 0
 // log-SD 0.98 has that mean and SD. Mapped on the log of the rate, within
 // 1-400 an hour; an attentive subject lapses less
 constexpr Mapping kLogLapseRate{3.19, 0.98, {T::kAttention, -0.7}, {}, 0.0, 6.0};
+// the room a route keeps from an obstacle: a margin against colliding that
+// people set by their own uncertainty (Sabes and Jordan 1997; margins scale
+// with one's own motor variance, Trommershauser, Maloney and Landy 2003), so
+// wider for the careful and narrower for the precise; centred on the room
+// the controller keeps (1.5 u), down to where a noisy ball grazes (0.5 u)
+constexpr Mapping kRouteClearance{1.5, 0.5, {T::kCarefulness, 0.6}, {T::kSkill, -0.3}, 0.5, 3.0};
 
 // w1 t1 + w2 t2 + w0 e: about unit variance
 double latent(const Loadings& l, const SubjectTraits& traits, Normals& spread) noexcept {
@@ -147,10 +153,11 @@ void map_partner(PlayerParams& p, const SubjectTraits& t, Normals& n) noexcept {
   }
 }
 
-// drawn after every other parameter, so that adding it left their draws as
-// they were
-void map_lapses(PlayerParams& p, const SubjectTraits& t, Normals& n) noexcept {
+// drawn after every other parameter, so that adding them left the earlier
+// draws as they were: first the lapse rate, then the route's room
+void map_late_additions(PlayerParams& p, const SubjectTraits& t, Normals& n) noexcept {
   p.lapse_rate_per_h = std::exp(mapped(kLogLapseRate, t, n));
+  p.route_clearance_u = mapped(kRouteClearance, t, n);
 }
 
 }  // namespace
@@ -164,7 +171,7 @@ PlayerParams params_from_traits(const SubjectTraits& traits, std::uint64_t sprea
   map_arm(p, traits, n);
   map_care(p, traits, n);
   map_partner(p, traits, n);
-  map_lapses(p, traits, n);
+  map_late_additions(p, traits, n);
   return p;
 }
 

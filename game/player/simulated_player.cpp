@@ -443,7 +443,7 @@ void SimulatedPlayer::route(const GameView& view, const Eigen::Vector2d& target_
     }
     planner_.plan_from(
         {Eigen::Vector2d(view.board_half_width_u, view.board_half_depth_u), view.ball_radius_u,
-         std::span(view.obstacles.data(), count), goal},
+         std::span(view.obstacles.data(), count), goal, model_.params.route_clearance_u},
         view.ball_u);
     planned_target_u_ = target_u;
     route_planned_ = true;  // once per target, even if the target is not a cylinder of the view

@@ -59,6 +59,7 @@ std::vector<Field> fields() {
       {"recheck_s", [](const PlayerParams& p) { return p.recheck_s; }, 0.6, 4.0},
       {"lapse_rate_per_h", [](const PlayerParams& p) { return p.lapse_rate_per_h; }, 1.0,
        std::exp(6.0)},
+      {"route_clearance_u", [](const PlayerParams& p) { return p.route_clearance_u; }, 0.5, 3.0},
   };
 }
 
@@ -209,6 +210,21 @@ TEST(Personas, TheLapseRateHasItsSourcesMeanAndFallsWithAttention) {
     if (a < -0.67) inattentive.push_back(p);
   }
   EXPECT_GT(median(inattentive, rate), 2.0 * median(attentive, rate));
+}
+
+// the room a route keeps round the original game's cylinders: centred on
+// the controller's 1.5 u, wider for the careful
+TEST(Personas, TheRoutesRoomIsCentredOnTheControllersAndWiderForTheCareful) {
+  const std::vector<PlayerParams> all = draws(Persona::kPopulation, 4000);
+  const auto room = [](const PlayerParams& p) { return p.route_clearance_u; };
+  EXPECT_NEAR(median(all, room), 1.5, 0.05);
+  std::vector<PlayerParams> careful, careless;
+  for (const PlayerParams& p : all) {
+    const double c = p.traits.at(Trait::kCarefulness);
+    if (c > 0.67) careful.push_back(p);
+    if (c < -0.67) careless.push_back(p);
+  }
+  EXPECT_GT(median(careful, room), median(careless, room) + 0.4);
 }
 
 TEST(Personas, ThePopulationSpreadsAndHasAFewFarOutSubjects) {

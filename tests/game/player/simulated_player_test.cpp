@@ -413,6 +413,49 @@ GameView three_cylinders(const Eigen::Vector2d& ball) {
   return v;
 }
 
+// the original game (no countdown) on a 60 u board: the target cylinder at
+// (15, 0) behind a gap between two cylinders at (0, +-7.5), which leaves a
+// ball of radius 4 1.5 u of room on either side
+GameView gap_view(const Eigen::Vector2d& ball) {
+  GameView v = open_view(ball, {15.0, 0.0});
+  v.countdown_game = false;
+  v.board_half_width_u = 30.0;
+  v.board_half_depth_u = 30.0;
+  v.ball_radius_u = 4.0;
+  v.target_radius_u = 2.0;
+  const std::array<Eigen::Vector2d, 3> centres{{{15.0, 0.0}, {0.0, 7.5}, {0.0, -7.5}}};
+  v.obstacle_count = 3;
+  v.cylinder_count = 3;
+  for (std::size_t i = 0; i < centres.size(); ++i) {
+    v.obstacles[i] = {centres[i], 2.0};
+    v.cylinders_u[i] = centres[i];
+  }
+  return v;
+}
+
+// the route is the player's own: the room it keeps from the cylinders is its
+// own margin, so a player who keeps little room goes through a gap that
+// one who keeps much goes round (the controller, at 1.5 u, through it)
+TEST(SimulatedPlayer, ThePlayersOwnRoomDecidesWhetherItsRouteTakesAGap) {
+  PlayerParams p = leader(draw_subject(Persona::kPopulation, 2));
+  p.wrong_target_probability = 0.0;
+  p.lapse_rate_per_h = 0.0;
+  const GameView v = gap_view({-12.0, 0.0});
+  double sideways[2] = {0.0, 0.0};
+  const double rooms_u[2] = {0.5, 2.5};
+  for (int i = 0; i < 2; ++i) {
+    p.route_clearance_u = rooms_u[i];
+    SimulatedPlayer player(p, kMPerU, kDt_s, v.ball_u);
+    push_against(player, v, 1000, {0.0, 0.0});
+    const Eigen::Vector2d c = player.state().command_N();
+    ASSERT_GT(c.norm(), 0.3) << rooms_u[i];
+    sideways[i] = std::abs(c.y()) / c.norm();
+  }
+  // through the gap: straight for the target; round it: well to one side
+  EXPECT_LT(sideways[0], 0.1);
+  EXPECT_GT(sideways[1], 0.5);
+}
+
 TEST(SimulatedPlayer, AMisreadBoardSendsItToTheNearestOtherCylinderUntilItLooksAgain) {
   PlayerParams p = leader(draw_subject(Persona::kNovice, 1));
   p.wrong_target_probability = 1.0;

@@ -146,9 +146,10 @@ TEST_P(SimulatedPlay, FinishesFifteenOriginalGamesUnderEveryCondition) {
     // alone (NG), or leading in RE's human dominance (the controller's
     // spring a third of the hand's), a strong player that turns its push
     // round toward a new target can coast past 4 N on its own spring, the
-    // board lagging behind the hand (the seed-1 novice: 4.03 N under NG and
-    // 4.004 N under RE with a push of at most 3.40 N; docs/simulated-player.md,
-    // "The arm"); under EC, the partner as stiff as the hand, within 0-4 N
+    // board lagging behind the hand (the seed-1 novice, with a push of at
+    // most 3.40 N: 4.03 N under NG before its route kept its own room, 4.004 N
+    // under RE since; docs/simulated-player.md, "The arm"); under EC, the
+    // partner as stiff as the hand, within 0-4 N
     EXPECT_LE(r.max_force_N, std::string(condition) == "EC" ? kThesisRange_N : kDevicePeak_N);
     if (std::string(condition) != "RE") {
       EXPECT_EQ(r.handovers + r.takeovers, 0);

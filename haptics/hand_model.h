@@ -2,9 +2,10 @@
 // A hand holding the stylus, as a mass-damper-spring in device coordinates.
 //
 // In force mode a script gives the hand's voluntary force (the simulated
-// player has an arm of its own, haptics/arm_model.h); the hand then moves under that force plus the
-// force the device renders, so a relaxed hand (no voluntary force) is pulled to NIP by the HIP-NIP
-// spring, as a person's relaxed hand is. Parameters and their sources: docs/model.md "The hand".
+// player has an arm of its own, haptics/arm_model.h); the hand then moves
+// under that force plus the force the device renders, so a relaxed hand (no
+// voluntary force) is pulled to NIP by the HIP-NIP spring, as a person's
+// relaxed hand is. Parameters and their sources: docs/model.md "The hand".
 
 #include <Eigen/Core>
 

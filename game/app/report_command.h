@@ -1,9 +1,10 @@
 #pragma once
 // `hapticboard report DIR|CSV [--measures NAMES] [--no-outliers]
-// [--cases subject|trial] [--out DIR] [--responses CSV] [--log CSV]`: the thesis's analysis of a
-// study (docs/report.md). The statistics, tables and figures are R's (afex, emmeans, ggplot2): this
-// command finds scripts/analysis/report.R and runs it with Rscript, whose exit status it returns (2
-// on bad input).
+// [--cases subject|trial] [--out DIR] [--responses CSV] [--log CSV]`: the
+// thesis's analysis of a study (docs/report.md). The statistics, tables and
+// figures are R's (afex, emmeans, ggplot2): this command finds
+// scripts/analysis/report.R and runs it with Rscript, whose exit status it
+// returns (2 on bad input).
 
 #include <string>
 #include <vector>

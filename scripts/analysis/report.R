@@ -42,7 +42,8 @@ parse_args <- function(args) {
   }
   if (!nzchar(o$input)) fail_input("", 0, "--in", "required")
   if (!(o$cases %in% kCases)) {
-    fail_input("", 0, "--cases", paste0(quoted(o$cases), " is not one of ", paste(kCases, collapse = ", ")))
+    fail_input("", 0, "--cases",
+               paste0(quoted(o$cases), " is not one of ", paste(kCases, collapse = ", ")))
   }
   if (length(o$measures) == 1) o$measures <- trimws(strsplit(o$measures, ",")[[1]])
   o
